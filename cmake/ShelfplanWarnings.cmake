@@ -1,0 +1,9 @@
+# Warnings and sanitizer flags shared by every shelfplan target.
+add_library(shelfplan_flags INTERFACE)
+target_compile_options(shelfplan_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local
+  -Wnon-virtual-dtor -Wno-deprecated-declarations)
+if(SHELFPLAN_SANITIZE)
+  target_compile_options(shelfplan_flags INTERFACE -fsanitize=address,undefined
+    -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(shelfplan_flags INTERFACE -fsanitize=address,undefined)
+endif()

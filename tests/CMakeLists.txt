@@ -1,0 +1,18 @@
+# One GoogleTest executable per source folder; every *_test.cpp under tests/<folder>/ joins it.
+shelfplan_add_test(geometry_tests geometry shelfplan_geometry)
+shelfplan_add_test(optim_tests optim shelfplan_optim)
+shelfplan_add_test(sim_tests sim shelfplan_sim)
+shelfplan_add_test(engine_tests engine shelfplan_engine)
+
+# End-to-end checks of the command line: exit codes and messages.
+add_test(NAME cli.help COMMAND shelfplan --help)
+add_test(NAME cli.bad_input_exit_code COMMAND ${CMAKE_COMMAND}
+  -DEXE=$<TARGET_FILE:shelfplan> -DSRC=${PROJECT_SOURCE_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/engine/cli_exit_codes.cmake)
+
+if(SHELFPLAN_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+if(SHELFPLAN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
