@@ -1,0 +1,96 @@
+#pragma once
+// The solver plug-in interface (Drake's split: a problem never knows its solver).
+//
+// Sign convention of duals (the one public QP benchmarks use): with the Lagrangian
+//   L = ½xᵀPx + qᵀx + yᵀ(Ax) + zᵀx  (+ cone terms)
+// y_i > 0 when the upper bound u_i is active, y_i < 0 when l_i is, and likewise z for bounds,
+// so at an optimum Px + q + Aᵀy + z = 0.
+#include <Eigen/Core>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "optim/quadratic_program.h"
+
+namespace shelfplan {
+
+enum class SolverStatus {
+  kSolved,
+  kInfeasible,
+  kUnbounded,
+  kIterationLimit,
+  kTimeLimit,
+  kNumericalError,
+  kUnsupported,
+};
+// "solved", "infeasible", "unbounded", "iteration_limit", "time_limit", "numerical_error",
+// "unsupported" — the strings of the JSON outputs.
+const char* to_string(SolverStatus status);
+
+struct SolverCapabilities {
+  bool linear_constraints = false;  // l ≤ Ax ≤ u with l < u somewhere
+  bool equality_constraints = false;
+  bool bounds = false;
+  bool cones = false;
+  bool exact_arithmetic = false;
+  bool warm_start = false;
+  bool duals = false;  // returns y and z
+};
+
+struct SolverOptions {
+  double tolerance = 1e-8;         // feasibility / optimality tolerance handed to the backend
+  double time_limit_s = kInf;
+  int max_iterations = 10000;
+  bool verbose = false;
+  std::optional<Eigen::VectorXd> warm_start_x;
+  std::map<std::string, std::string> backend;  // backend-specific "key=value" settings
+};
+
+// Residuals computed by shelfplan from x, y, z, never taken from the backend.
+struct QpResiduals {
+  double primal = kInf;  // max(‖Ax−b‖∞ over equalities, violation of inequalities, bounds, cones)
+  double dual = kInf;    // ‖Px + q + Aᵀy + z (+ cone terms)‖∞; kInf when the solver gives no duals
+  double gap = kInf;     // |xᵀPx + qᵀx + Σ support terms of (l,u,y) and (lb,ub,z)|
+};
+
+struct SolverResult {
+  std::string solver;
+  SolverStatus status = SolverStatus::kNumericalError;
+  std::string message;
+  Eigen::VectorXd x;
+  Eigen::VectorXd y;  // constraint duals (size m) when has_duals
+  Eigen::VectorXd z;  // bound duals (size n) when has_duals
+  bool has_duals = false;
+  double objective = kInf;  // including r
+  int iterations = 0;
+  double solve_time_s = 0;  // wall time of the backend call
+  QpResiduals residuals;
+  bool ok() const { return status == SolverStatus::kSolved; }
+};
+
+QpResiduals compute_residuals(const QuadraticProgram& qp, const Eigen::VectorXd& x,
+                              const Eigen::VectorXd* y, const Eigen::VectorXd* z);
+
+class Solver {
+ public:
+  virtual ~Solver() = default;
+  virtual std::string name() const = 0;
+  virtual std::string version() const = 0;
+  virtual SolverCapabilities capabilities() const = 0;
+  virtual bool available() const { return true; }
+
+  // Why this solver cannot take `qp` ("" when it can), from its capabilities and any
+  // backend-specific limits (for example Ceres: least-squares objectives only).
+  virtual std::string unsupported_reason(const QuadraticProgram& qp) const;
+
+  // Checks support (returns kUnsupported with the reason, never drops a constraint), times the
+  // backend, computes objective and residuals itself.
+  SolverResult solve(const QuadraticProgram& qp, const SolverOptions& options = {}) const;
+
+ protected:
+  // Fills status, message, x, duals, iterations. Must not throw for solver failures.
+  virtual SolverResult do_solve(const QuadraticProgram& qp, const SolverOptions& options) const = 0;
+};
+
+}  // namespace shelfplan
