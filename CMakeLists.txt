@@ -16,6 +16,13 @@ option(SHELFPLAN_BUILD_BENCH "Build Google Benchmark targets" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(ShelfplanWarnings)
+if(SHELFPLAN_FUZZ)
+  # Fuzz builds compile only the file readers (tests/fuzz/CMakeLists.txt).
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  find_package(yaml-cpp REQUIRED)
+  add_subdirectory(tests/fuzz ${CMAKE_BINARY_DIR}/fuzz-build)
+  return()
+endif()
 include(ShelfplanDependencies)
 include(ShelfplanLibrary)
 

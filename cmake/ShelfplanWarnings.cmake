@@ -7,8 +7,3 @@ if(SHELFPLAN_SANITIZE)
     -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(shelfplan_flags INTERFACE -fsanitize=address,undefined)
 endif()
-if(SHELFPLAN_FUZZ)
-  # Coverage instrumentation for the libraries the fuzz targets link.
-  target_compile_options(shelfplan_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined)
-  target_link_options(shelfplan_flags INTERFACE -fsanitize=address,undefined)
-endif()

@@ -10,9 +10,6 @@ add_test(NAME cli.bad_input_exit_code COMMAND ${CMAKE_COMMAND}
   -DEXE=$<TARGET_FILE:shelfplan> -DSRC=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/engine/cli_exit_codes.cmake)
 
-if(SHELFPLAN_FUZZ)
-  add_subdirectory(fuzz)
-endif()
 if(SHELFPLAN_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
