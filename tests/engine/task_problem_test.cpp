@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <regex>
 
 #include "geometry/input_error.h"
@@ -149,5 +150,21 @@ TEST(TaskProblem, EmptyFileIsInputError) {
   EXPECT_THROW(parse_task_problem("", "empty.yaml"), InputError);
 }
 
+}  // namespace
+}  // namespace shelfplan
+
+namespace shelfplan {
+namespace {
+// Every shipped task file must load: they are the users' examples.
+TEST(TaskProblem, EveryShippedTaskLoads) {
+  int count = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(SHELFPLAN_SOURCE_DIR "/problems/tasks")) {
+    if (entry.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(load_task_problem(entry.path().string())) << entry.path();
+    ++count;
+  }
+  EXPECT_GE(count, 4);
+}
 }  // namespace
 }  // namespace shelfplan
