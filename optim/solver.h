@@ -35,11 +35,18 @@ struct SolverCapabilities {
   bool cones = false;
   bool exact_arithmetic = false;
   bool warm_start = false;
-  bool duals = false;  // returns y and z
+  bool duals = false;  // returns y and z computed by the backend itself
+  // Reports kInfeasible / kUnbounded for such problems (else only "not solved").
+  bool detects_infeasibility = false;
+  bool detects_unboundedness = false;
+  // Accuracy the backend promises at default options on well-posed problems: x, the objective
+  // (relative to 1 + |f*|) and the three residuals are within it. The conformance suite holds
+  // every backend to its own declaration.
+  double accuracy = 1e-6;
 };
 
 struct SolverOptions {
-  double tolerance = 1e-8;         // feasibility / optimality tolerance handed to the backend
+  double tolerance = 1e-8;  // feasibility / optimality tolerance handed to the backend
   double time_limit_s = kInf;
   int max_iterations = 10000;
   bool verbose = false;
@@ -50,8 +57,8 @@ struct SolverOptions {
 // Residuals computed by shelfplan from x, y, z, never taken from the backend.
 struct QpResiduals {
   double primal = kInf;  // max(‖Ax−b‖∞ over equalities, violation of inequalities, bounds, cones)
-  double dual = kInf;    // ‖Px + q + Aᵀy + z (+ cone terms)‖∞; kInf when the solver gives no duals
-  double gap = kInf;     // |xᵀPx + qᵀx + Σ support terms of (l,u,y) and (lb,ub,z)|
+  double dual = kInf;  // ‖Px + q + Aᵀy + z (+ cone terms)‖∞; kInf when the solver gives no duals
+  double gap = kInf;  // |xᵀPx + qᵀx + Σ support terms of (l,u,y) and (lb,ub,z)|
 };
 
 struct SolverResult {
@@ -62,6 +69,10 @@ struct SolverResult {
   Eigen::VectorXd y;  // constraint duals (size m) when has_duals
   Eigen::VectorXd z;  // bound duals (size n) when has_duals
   bool has_duals = false;
+  // Duals (s_i; w_i) of the cones, size k_i + 1, in the dual cone s_i ≥ ‖w_i‖, with
+  // stationarity Px + q + Aᵀy + z − Σ (s_i c_i + G_iᵀ w_i) = 0. Empty when the problem has no
+  // cones or the solver gives none.
+  std::vector<Eigen::VectorXd> cone_duals;
   double objective = kInf;  // including r
   int iterations = 0;
   double solve_time_s = 0;  // wall time of the backend call
@@ -69,8 +80,11 @@ struct SolverResult {
   bool ok() const { return status == SolverStatus::kSolved; }
 };
 
+// y, z (and cone_duals when qp has cones) may be null: dual and gap are then kInf. A dual on an
+// infinite side (y_i > 0 with u_i = +inf) makes the gap infinite, as in the public benchmarks.
 QpResiduals compute_residuals(const QuadraticProgram& qp, const Eigen::VectorXd& x,
-                              const Eigen::VectorXd* y, const Eigen::VectorXd* z);
+                              const Eigen::VectorXd* y, const Eigen::VectorXd* z,
+                              const std::vector<Eigen::VectorXd>* cone_duals = nullptr);
 
 class Solver {
  public:

@@ -1,0 +1,132 @@
+#include "optim/solver.h"
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+
+namespace shelfplan {
+namespace {
+
+// Σ of the support function of the interval [lo, hi] at the dual y: hi·y⁺ + lo·y⁻. A dual that
+// pushes against an infinite side has no finite support value.
+double support(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, const Eigen::VectorXd& y) {
+  double s = 0;
+  for (Eigen::Index i = 0; i < y.size(); ++i) {
+    if (y(i) > 0) s += std::isfinite(hi(i)) ? hi(i) * y(i) : kInf;
+    if (y(i) < 0) s += std::isfinite(lo(i)) ? lo(i) * y(i) : kInf;
+  }
+  return s;
+}
+
+double interval_violation(const Eigen::VectorXd& v, const Eigen::VectorXd& lo,
+                          const Eigen::VectorXd& hi) {
+  double worst = 0;
+  for (Eigen::Index i = 0; i < v.size(); ++i) worst = std::max({worst, lo(i) - v(i), v(i) - hi(i)});
+  return worst;
+}
+
+}  // namespace
+
+const char* to_string(SolverStatus status) {
+  switch (status) {
+    case SolverStatus::kSolved:
+      return "solved";
+    case SolverStatus::kInfeasible:
+      return "infeasible";
+    case SolverStatus::kUnbounded:
+      return "unbounded";
+    case SolverStatus::kIterationLimit:
+      return "iteration_limit";
+    case SolverStatus::kTimeLimit:
+      return "time_limit";
+    case SolverStatus::kNumericalError:
+      return "numerical_error";
+    case SolverStatus::kUnsupported:
+      return "unsupported";
+  }
+  return "numerical_error";
+}
+
+QpResiduals compute_residuals(const QuadraticProgram& qp, const Eigen::VectorXd& x,
+                              const Eigen::VectorXd* y, const Eigen::VectorXd* z,
+                              const std::vector<Eigen::VectorXd>* cone_duals) {
+  QpResiduals res;
+  const int n = qp.num_variables();
+  if (x.size() != n || !x.allFinite()) return res;
+  const Eigen::VectorXd Ax = qp.A() * x;
+  double primal =
+      std::max(interval_violation(Ax, qp.l(), qp.u()), interval_violation(x, qp.lb(), qp.ub()));
+  for (const SecondOrderCone& c : qp.cones())
+    primal = std::max(primal, (c.G * x + c.h).norm() - (c.c.dot(x) + c.d));
+  res.primal = primal;
+
+  const bool cones_ok = !qp.has_cones() || (cone_duals && cone_duals->size() == qp.cones().size());
+  if (!y || !z || y->size() != qp.num_constraints() || z->size() != n || !cones_ok ||
+      !y->allFinite() || !z->allFinite())
+    return res;
+  const Eigen::VectorXd Px = qp.P() * x;
+  Eigen::VectorXd stationarity = Px + qp.q() + qp.A().transpose() * *y + *z;
+  double gap =
+      x.dot(Px) + qp.q().dot(x) + support(qp.l(), qp.u(), *y) + support(qp.lb(), qp.ub(), *z);
+  double cone_dual_violation = 0;
+  for (size_t k = 0; k < qp.cones().size(); ++k) {
+    const SecondOrderCone& c = qp.cones()[k];
+    const Eigen::VectorXd& sw = (*cone_duals)[k];
+    if (sw.size() != c.G.rows() + 1 || !sw.allFinite()) return res;
+    const double s = sw(0);
+    const Eigen::VectorXd w = sw.tail(c.G.rows());
+    stationarity -= s * c.c + c.G.transpose() * w;
+    gap += s * c.d + w.dot(c.h);
+    // A dual outside the dual cone is a dual infeasibility, counted with the stationarity.
+    cone_dual_violation = std::max(cone_dual_violation, w.norm() - s);
+  }
+  res.dual = std::max(cone_dual_violation, stationarity.lpNorm<Eigen::Infinity>());
+  res.gap = std::abs(gap);
+  return res;
+}
+
+std::string Solver::unsupported_reason(const QuadraticProgram& qp) const {
+  const SolverCapabilities caps = capabilities();
+  if (qp.has_cones() && !caps.cones) return name() + " does not take second-order cones";
+  if (qp.has_inequalities() && !caps.linear_constraints)
+    return name() + " does not take linear inequality constraints";
+  if (qp.has_equalities() && !caps.equality_constraints)
+    return name() + " does not take linear equality constraints";
+  if (qp.has_bounds() && !caps.bounds) return name() + " does not take variable bounds";
+  return "";
+}
+
+SolverResult Solver::solve(const QuadraticProgram& qp, const SolverOptions& options) const {
+  SolverResult result;
+  std::string reason;
+  if (!available()) reason = name() + " is not available in this build";
+  if (reason.empty()) reason = unsupported_reason(qp);
+  if (!reason.empty()) {
+    result.solver = name();
+    result.status = SolverStatus::kUnsupported;
+    result.message = reason;
+    return result;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    result = do_solve(qp, options);
+  } catch (const std::exception& e) {
+    // Backends report failures as statuses; an exception escaping one is still not a crash of
+    // the caller, but it is never a success.
+    result = SolverResult{};
+    result.status = SolverStatus::kNumericalError;
+    result.message = std::string("backend threw: ") + e.what();
+  }
+  result.solve_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.solver = name();
+  if (result.x.size() == qp.num_variables() && result.x.allFinite()) {
+    result.objective = qp.objective(result.x);
+    result.residuals =
+        compute_residuals(qp, result.x, result.has_duals ? &result.y : nullptr,
+                          result.has_duals ? &result.z : nullptr, &result.cone_duals);
+  }
+  return result;
+}
+
+}  // namespace shelfplan
