@@ -41,7 +41,7 @@ void check_fits(const YamlMap& root, const TaskProblem& t) {
   }
 }
 
-TaskProblem from_document(const YamlDocument& doc) {
+TaskProblem from_document(const YamlDocument& doc, const TaskLoadOptions& options) {
   const YamlMap root(doc.root, doc.file, "");
   TaskProblem t;
   t.file = doc.file;
@@ -54,7 +54,7 @@ TaskProblem from_document(const YamlDocument& doc) {
   t.goal = placement_pose(t.object.primitive, t.goal_placement);
   if (root.has("planner")) t.planner = read_planner(root.map("planner"));
   if (root.has("robot")) t.robot = read_robot(root.map("robot"));
-  t.solver = root.string_or("solver", t.solver);
+  t.solver = root.choice_or("solver", t.solver, options.known_solvers);
   t.seed = static_cast<uint64_t>(root.integer_or("seed", 0, 0, 2147483647));
   t.perception_noise = root.number_or("perception_noise", t.perception_noise, {0, 0.05});
   root.finish();
@@ -64,12 +64,13 @@ TaskProblem from_document(const YamlDocument& doc) {
 
 }  // namespace
 
-TaskProblem load_task_problem(const std::string& path) {
-  return from_document(load_yaml_file(path));
+TaskProblem load_task_problem(const std::string& path, const TaskLoadOptions& options) {
+  return from_document(load_yaml_file(path), options);
 }
 
-TaskProblem parse_task_problem(const std::string& yaml_text, const std::string& name) {
-  return from_document(load_yaml_string(yaml_text, name));
+TaskProblem parse_task_problem(const std::string& yaml_text, const std::string& name,
+                               const TaskLoadOptions& options) {
+  return from_document(load_yaml_string(yaml_text, name), options);
 }
 
 }  // namespace shelfplan

@@ -3,6 +3,7 @@
 // Schema and an annotated example: problems/README.md, problems/tasks/demo.yaml.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "geometry/scene.h"
 
@@ -19,8 +20,10 @@ struct PlannerSettings {
 
 struct RobotSettings {
   // Pose of the Franka's base in the shelf frame; by default in front of the open side,
-  // facing into the shelf, with the floor a little above the base.
-  Eigen::Vector3d base_position{-0.65, 0.0, -0.25};
+  // facing into the shelf, mounted 0.40 m below the shelf floor: from there the extended hand
+  // reaches the whole floor pointing forward at 0.1-0.3 m height, tilted down near the floor
+  // (sim/ reachability scan, docs/sim.md).
+  Eigen::Vector3d base_position{-0.60, 0.0, -0.40};
   double base_yaw = 0.0;
 };
 
@@ -38,9 +41,18 @@ struct TaskProblem {
   double perception_noise = 0.001;  // m, std of the depth noise of the virtual cameras
 };
 
+struct TaskLoadOptions {
+  // Accepted values of `solver`; the default options list the registered backends.
+  std::vector<std::string> known_solvers;
+};
+// The solver registry's names (kept apart so the loader itself needs no solver backends).
+TaskLoadOptions default_task_load_options();
+
 // Throws InputError (file:line:column: field: message) for anything malformed or physically
 // impossible; never returns a half-filled problem.
-TaskProblem load_task_problem(const std::string& path);
-TaskProblem parse_task_problem(const std::string& yaml_text, const std::string& name);
+TaskProblem load_task_problem(const std::string& path,
+                              const TaskLoadOptions& options = default_task_load_options());
+TaskProblem parse_task_problem(const std::string& yaml_text, const std::string& name,
+                               const TaskLoadOptions& options = default_task_load_options());
 
 }  // namespace shelfplan

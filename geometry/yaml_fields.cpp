@@ -150,6 +150,7 @@ std::string YamlMap::string_or(const std::string& key, const std::string& fallba
 
 std::string YamlMap::choice(const std::string& key, const std::vector<std::string>& choices) const {
   std::string v = string(key);
+  if (choices.empty()) return v;
   for (const auto& c : choices)
     if (c == v) return v;
   fail(key, "'" + v + "' is not one of: " + join(choices));

@@ -46,7 +46,7 @@ class YamlMap {
   bool boolean_or(const std::string& key, bool fallback) const;
   std::string string(const std::string& key) const;
   std::string string_or(const std::string& key, const std::string& fallback) const;
-  // One of `choices`; the message lists them.
+  // One of `choices` (any string when `choices` is empty); the message lists them.
   std::string choice(const std::string& key, const std::vector<std::string>& choices) const;
   std::string choice_or(const std::string& key, const std::string& fallback,
                         const std::vector<std::string>& choices) const;

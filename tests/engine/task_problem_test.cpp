@@ -138,6 +138,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "finite", 6},
         BadCase{"integer_expected", std::string(kValid) + "planner:\n  max_depth: 2.5\n",
                 "planner.max_depth", "integer", 18},
+        BadCase{"unknown_solver", std::string(kValid) + "solver: gurobi\n", "solver",
+                "is not one of", 17},
         BadCase{"syntax_error", mutate("position: [0.05, 0.285]", "position: [0.05, 0.285"), "",
                 "YAML syntax", 0}),
     [](const ::testing::TestParamInfo<BadCase>& p) { return std::string(p.param.label); });

@@ -9,7 +9,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    shelfplan::parse_task_problem(text, "fuzz.yaml");
+    shelfplan::parse_task_problem(text, "fuzz.yaml", {{"ipopt", "auto"}});
   } catch (const shelfplan::InputError&) {
   }
   return 0;
