@@ -108,4 +108,28 @@ Eigen::Vector3d matched_size_error(const Primitive& truth, const Pose& truth_pos
   return err;
 }
 
+void relabel_axes_like(const Pose& reference, Primitive* primitive, Pose* pose) {
+  if (primitive->type != PrimitiveType::kCuboid) return;
+  // M(j, i) = cosine between estimate axis j and reference axis i.
+  const Eigen::Matrix3d M = pose->linear().transpose() * reference.linear();
+  std::array<int, 3> perm = {0, 1, 2}, best = perm;
+  double best_score = -1;
+  do {
+    double score = 0;
+    for (int i = 0; i < 3; ++i) score += std::abs(M(perm[i], i));
+    if (score > best_score) best_score = score, best = perm;
+  } while (std::next_permutation(perm.begin(), perm.end()));
+  Eigen::Matrix3d R;
+  Eigen::Vector3d size;
+  for (int i = 0; i < 3; ++i) {
+    // New axis i = old axis best[i], signed to point like the reference's axis i.
+    const double s = M(best[i], i) >= 0 ? 1.0 : -1.0;
+    R.col(i) = s * pose->linear().col(best[i]);
+    size[i] = primitive->size[best[i]];
+  }
+  if (R.determinant() < 0) R.col(2) = -R.col(2);  // keep it a rotation: flip the last axis
+  pose->linear() = R;
+  primitive->size = size;
+}
+
 }  // namespace shelfplan

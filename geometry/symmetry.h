@@ -48,4 +48,10 @@ double symmetric_add_distance(const Primitive& primitive, const Pose& estimate, 
 Eigen::Vector3d matched_size_error(const Primitive& truth, const Pose& truth_pose,
                                    const Primitive& estimate, const Pose& estimate_pose);
 
+// Re-labels the axes of a cuboid estimate (pose columns and size entries together, so the
+// shape is unchanged) to line up with a reference pose's axes: the proper signed permutation
+// that maximises alignment. Errors against a ground truth are then measured per matching axis.
+// Cylinders are returned unchanged (their axis is z in both).
+void relabel_axes_like(const Pose& reference, Primitive* primitive, Pose* pose);
+
 }  // namespace shelfplan

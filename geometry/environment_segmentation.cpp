@@ -1,0 +1,232 @@
+#include "geometry/environment_segmentation.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+
+namespace shelfplan {
+
+const char* to_string(EnvironmentStatus s) {
+  switch (s) {
+    case EnvironmentStatus::kOk:
+      return "ok";
+    case EnvironmentStatus::kTooFewPoints:
+      return "too_few_points";
+    case EnvironmentStatus::kNoFloor:
+      return "no_floor";
+  }
+  return "?";
+}
+
+const EnvironmentPlane* EnvironmentEstimate::find(const std::string& name) const {
+  for (const auto& p : planes)
+    if (p.plane.name == name) return &p;
+  return nullptr;
+}
+
+namespace {
+
+// Least-squares plane through points: unit normal oriented along `towards`, and offset.
+bool fit_plane(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& towards,
+               Eigen::Vector3d* normal, double* offset) {
+  if (pts.size() < 3) return false;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : pts) mean += p;
+  mean /= static_cast<double>(pts.size());
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+  for (const auto& p : pts) C += (p - mean) * (p - mean).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+  Eigen::Vector3d n = es.eigenvectors().col(0);
+  if (n.dot(towards) < 0) n = -n;
+  *normal = n;
+  *offset = n.dot(mean);
+  return true;
+}
+
+struct FaceCandidate {
+  EnvironmentPlane plane;
+  bool found = false;
+};
+
+}  // namespace
+
+EnvironmentEstimate segment_environment(const LabelledCloud& cloud, const EnvironmentOptions& o,
+                                        const Eigen::Vector3d& up) {
+  EnvironmentEstimate est;
+  const size_t n = cloud.size();
+  est.labels.assign(n, SegmentLabel::kNone);
+  if (n < 100) {
+    est.status = EnvironmentStatus::kTooFewPoints;
+    est.message = "only " + std::to_string(n) + " points in the scene";
+    return est;
+  }
+  est.scene_box = oriented_bounding_box(cloud.points, o.obb_max_points);
+  // The smallest box of an L-shaped scene (a floor and one wall) is diagonal; the shelf stands
+  // upright, so when no box axis is near gravity use the upright box: CGAL's minimum-area
+  // rectangle of the horizontal projection times the vertical extent.
+  if ((est.scene_box.pose.linear().transpose() * up).cwiseAbs().maxCoeff() <
+      std::cos(o.max_box_tilt_deg * M_PI / 180)) {
+    const Eigen::Vector3d e1 = up.unitOrthogonal(), e2 = up.cross(e1);
+    std::vector<Eigen::Vector2d> flat;
+    flat.reserve(n);
+    double zlo = 1e300, zhi = -1e300;
+    for (const auto& p : cloud.points) {
+      flat.emplace_back(p.dot(e1), p.dot(e2));
+      zlo = std::min(zlo, p.dot(up));
+      zhi = std::max(zhi, p.dot(up));
+    }
+    Eigen::Vector2d size, center, dir;
+    if (min_area_rectangle(flat, &size, &center, &dir)) {
+      const Eigen::Vector3d ax = dir.x() * e1 + dir.y() * e2;
+      est.scene_box.pose.linear().col(0) = ax;
+      est.scene_box.pose.linear().col(1) = up.cross(ax);
+      est.scene_box.pose.linear().col(2) = up;
+      est.scene_box.pose.translation() = center.x() * e1 + center.y() * e2 + 0.5 * (zlo + zhi) * up;
+      est.scene_box.size = Eigen::Vector3d(size.x(), size.y(), zhi - zlo);
+      est.upright_fallback = true;
+    }
+  }
+  const Eigen::Matrix3d A = est.scene_box.pose.linear();  // columns: box axes (world)
+  const Eigen::Vector3d c = est.scene_box.pose.translation();
+  const Eigen::Vector3d h = 0.5 * est.scene_box.size;
+  // The face search runs on an even subsample; every point is labelled at the end.
+  const size_t stride = std::max<size_t>(1, n / std::max<size_t>(o.search_max_points, 1));
+  std::vector<size_t> sample;
+  for (size_t i = 0; i < n; i += stride) sample.push_back(i);
+  std::vector<Eigen::Vector3d> q(sample.size());  // box-frame coordinates
+  std::vector<Eigen::Vector3d> ray(sample.size());
+  for (size_t k = 0; k < sample.size(); ++k) {
+    const size_t i = sample[k];
+    q[k] = A.transpose() * (cloud.points[i] - c);
+    ray[k] = cloud.points[i] - cloud.camera_centers[cloud.camera_index[i]];
+  }
+  const double scale = static_cast<double>(stride);  // counts per sampled point
+
+  // Shelf directions from gravity and the cameras: "into the shelf" is from the mean camera
+  // centre towards the box centre, horizontally.
+  Eigen::Vector3d cam_mean = Eigen::Vector3d::Zero();
+  for (const auto& cc : cloud.camera_centers) cam_mean += cc;
+  if (!cloud.camera_centers.empty()) cam_mean /= static_cast<double>(cloud.camera_centers.size());
+  Eigen::Vector3d into = c - cam_mean;
+  into -= into.dot(up) * up;
+  if (into.norm() < 1e-9) into = up.unitOrthogonal();
+  into.normalize();
+  const Eigen::Vector3d left = up.cross(into);
+
+  const int bins = std::max(1, static_cast<int>(std::ceil(o.band / o.bin)));
+  std::vector<FaceCandidate> faces;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int side = -1; side <= 1; side += 2) {
+      const Eigen::Vector3d inward = -side * A.col(axis);  // into the box
+      // Name the face by the world direction its inward normal is closest to.
+      struct Named {
+        const char* name;
+        Eigen::Vector3d inward;
+      };
+      const Named names[] = {{"floor", up},   {"top", -up},    {"back", -into},
+                             {"left", -left}, {"right", left}, {"front", into}};
+      const Named* best = &names[0];
+      for (const auto& nm : names)
+        if (nm.inward.dot(inward) > best->inward.dot(inward)) best = &nm;
+      if (best->inward.dot(inward) < std::cos(30.0 * M_PI / 180)) continue;  // tilted: no name
+      if (std::string(best->name) == "front") continue;  // the shelf is open at the front
+      // Band points seen from the inner side of the face (ray against the inward normal):
+      // the object's own faces that touch the box face look outwards and are skipped.
+      std::vector<size_t> band;  // indices into the sample
+      std::vector<int> hist(bins, 0);
+      for (size_t k = 0; k < sample.size(); ++k) {
+        const double depth = side > 0 ? h[axis] - q[k][axis] : q[k][axis] + h[axis];
+        if (depth < 0 || depth >= o.band) continue;
+        if (ray[k].dot(inward) >= 0) continue;
+        band.push_back(k);
+        ++hist[std::min(bins - 1, static_cast<int>(depth / o.bin))];
+      }
+      if (band.empty()) continue;
+      // The shelf surface is the densest 3-bin window.
+      int peak = 0, peak_count = -1;
+      for (int b = 0; b < bins; ++b) {
+        int s = hist[b] + (b > 0 ? hist[b - 1] : 0) + (b + 1 < bins ? hist[b + 1] : 0);
+        if (s > peak_count) peak = b, peak_count = s;
+      }
+      const double d0 = (peak + 0.5) * o.bin;
+      std::vector<Eigen::Vector3d> pts;
+      for (size_t k : band) {
+        const double depth = side > 0 ? h[axis] - q[k][axis] : q[k][axis] + h[axis];
+        if (std::abs(depth - d0) < 1.5 * o.bin + o.inlier_distance)
+          pts.push_back(cloud.points[sample[k]]);
+      }
+      Eigen::Vector3d normal;
+      double offset = 0;
+      if (!fit_plane(pts, inward, &normal, &offset)) continue;
+      // Refit on the inliers of the first fit.
+      for (int iter = 0; iter < 2; ++iter) {
+        std::vector<Eigen::Vector3d> in;
+        for (size_t k : band) {
+          const Eigen::Vector3d& p = cloud.points[sample[k]];
+          if (std::abs(normal.dot(p) - offset) < o.inlier_distance) in.push_back(p);
+        }
+        if (!fit_plane(in, inward, &normal, &offset)) break;
+        pts.swap(in);
+      }
+      // The surface must face into the box like the face does (a strip of the floor near a
+      // side face is not a wall).
+      if (normal.dot(inward) < std::cos(o.max_plane_tilt_deg * M_PI / 180)) continue;
+      FaceCandidate f;
+      f.plane.plane = {best->name, normal, offset};
+      f.plane.label = label_of_shelf_part(best->name);
+      f.plane.inliers = static_cast<int>(scale * pts.size());
+      double ss = 0;
+      for (const auto& p : pts) ss += std::pow(normal.dot(p) - offset, 2);
+      f.plane.rms = pts.empty() ? 0 : std::sqrt(ss / pts.size());
+      // Coverage of the face rectangle by inliers on a coarse grid.
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      const int nu = std::max(1, static_cast<int>(2 * h[u] / o.coverage_cell));
+      const int nv = std::max(1, static_cast<int>(2 * h[v] / o.coverage_cell));
+      std::vector<char> cells(static_cast<size_t>(nu) * nv, 0);
+      size_t occupied = 0;
+      for (const auto& p : pts) {
+        const Eigen::Vector3d b = A.transpose() * (p - c);
+        const int iu = std::clamp(static_cast<int>((b[u] + h[u]) / (2 * h[u]) * nu), 0, nu - 1);
+        const int iv = std::clamp(static_cast<int>((b[v] + h[v]) / (2 * h[v]) * nv), 0, nv - 1);
+        char& cell = cells[static_cast<size_t>(iu) * nv + iv];
+        occupied += !cell;
+        cell = 1;
+      }
+      f.plane.coverage = static_cast<double>(occupied) / cells.size();
+      f.found = f.plane.inliers >= o.min_plane_points &&
+                pts.size() >= o.min_peak_fraction * static_cast<double>(band.size()) &&
+                f.plane.coverage >= o.min_coverage;
+      if (f.found) faces.push_back(f);
+    }
+  }
+  // Floor first, then the walls, in a fixed order.
+  const char* order[] = {"floor", "back", "left", "right", "top"};
+  for (const char* name : order)
+    for (const auto& f : faces)
+      if (f.plane.plane.name == name) {
+        est.planes.push_back(f.plane);
+        break;
+      }
+  if (!est.find("floor")) {
+    est.status = EnvironmentStatus::kNoFloor;
+    est.message = "no floor plane found in the scene";
+  }
+  // Labels: near a plane -> that plane; behind any plane (outside the free space) -> clutter.
+  for (size_t i = 0; i < n; ++i) {
+    double nearest = o.inlier_distance;
+    for (const auto& p : est.planes) {
+      const double d = p.plane.signed_distance(cloud.points[i]);
+      if (std::abs(d) < nearest) {
+        nearest = std::abs(d);
+        est.labels[i] = p.label;
+      }
+    }
+    if (est.labels[i] != SegmentLabel::kNone) continue;
+    for (const auto& p : est.planes)
+      if (p.plane.signed_distance(cloud.points[i]) < 0) est.labels[i] = SegmentLabel::kClutter;
+  }
+  return est;
+}
+
+}  // namespace shelfplan

@@ -1,0 +1,59 @@
+#pragma once
+// Environment segmentation (the reference's first perception step): an oriented box fitted to
+// the whole scene gives the shelf's directions; each box face is searched for the shelf
+// surface just inside it (the wall's inner face lies a wall thickness inside the outer box),
+// and points near those planes are labelled floor / back / left / right / top.
+#include <string>
+#include <vector>
+
+#include "geometry/depth_camera.h"
+#include "geometry/oriented_box.h"
+#include "geometry/segment_label.h"
+#include "geometry/shelf.h"
+
+namespace shelfplan {
+
+struct EnvironmentOptions {
+  double band = 0.05;                // m, depth inside each box face searched for a shelf surface
+  double bin = 0.002;                // m, histogram bin of that search
+  double inlier_distance = 0.004;    // m, plane inliers and environment labels (~3-4 sigma)
+  int min_plane_points = 150;        // fewer inliers: no plane on this face
+  double min_peak_fraction = 0.3;    // share of the face's band points on the plane
+  double min_coverage = 0.2;         // share of the face's 2 cm cells with inliers
+  double coverage_cell = 0.02;       // m
+  double max_plane_tilt_deg = 20;    // between a plane's normal and its box face's
+  double max_box_tilt_deg = 5;       // CGAL's box needs an axis this close to gravity
+  size_t obb_max_points = 1000;      // subsample for CGAL's optimisation
+  size_t search_max_points = 30000;  // subsample for the plane search (all points get labels)
+};
+
+struct EnvironmentPlane {
+  Plane plane;  // normal into the free space, plane.name = "floor", "back", ...
+  SegmentLabel label = SegmentLabel::kNone;
+  int inliers = 0;
+  double coverage = 0;  // share of the box face covered by inliers
+  double rms = 0;       // m, inlier distance to the plane
+};
+
+enum class EnvironmentStatus { kOk, kTooFewPoints, kNoFloor };
+const char* to_string(EnvironmentStatus s);
+
+struct EnvironmentEstimate {
+  EnvironmentStatus status = EnvironmentStatus::kOk;
+  std::string message;
+  OrientedBox scene_box;          // CGAL box of the whole scene
+  bool upright_fallback = false;  // the box was re-fitted upright (no CGAL axis near gravity)
+  std::vector<EnvironmentPlane> planes;  // floor first when found
+  // Per input point: a shelf label, kClutter (outside the free space bounded by the planes:
+  // slab edges, outer faces) or kNone (inside: object candidate).
+  std::vector<SegmentLabel> labels;
+  const EnvironmentPlane* find(const std::string& name) const;
+};
+
+// `up` is the gravity-up direction (world +z); "back" is the face that looks towards the
+// cameras, "left"/"right" follow from up x (into the shelf).
+EnvironmentEstimate segment_environment(const LabelledCloud& cloud,
+                                        const EnvironmentOptions& options = {},
+                                        const Eigen::Vector3d& up = Eigen::Vector3d::UnitZ());
+
+}  // namespace shelfplan
