@@ -252,7 +252,6 @@ class QpsParser {
 
   void rhs(const std::vector<std::string>& f) {
     row_values(f, [&](const std::string& name, double v) {
-      if (!std::isfinite(v)) fail("right-hand side of row '" + name + "' is infinite");
       const int i = row(name);
       if (i == -1)
         constant_ = -v;  // the QPS convention: the objective row's RHS is minus the constant

@@ -25,6 +25,21 @@ double interval_violation(const Eigen::VectorXd& v, const Eigen::VectorXd& lo,
   return worst;
 }
 
+// A multiplier that pushes against an infinite side (y_i > 0 with u_i = +inf, ...) has no
+// meaning; backends leave rounding noise of that kind (−1e-12 on a free variable). It is set to
+// zero, so that it shows as what it is, a dual infeasibility in the dual residual, instead of
+// making the duality gap infinite. The same rule applies to every backend.
+void zero_infinite_sides(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, Eigen::VectorXd& y) {
+  if (y.size() != lo.size()) return;
+  for (Eigen::Index i = 0; i < y.size(); ++i)
+    if ((y(i) > 0 && hi(i) == kInf) || (y(i) < 0 && lo(i) == -kInf)) y(i) = 0;
+}
+
+void project_duals(const QuadraticProgram& qp, SolverResult& r) {
+  zero_infinite_sides(qp.l(), qp.u(), r.y);
+  zero_infinite_sides(qp.lb(), qp.ub(), r.z);
+}
+
 }  // namespace
 
 const char* to_string(SolverStatus status) {
@@ -93,6 +108,8 @@ std::string Solver::unsupported_reason(const QuadraticProgram& qp) const {
   if (qp.has_equalities() && !caps.equality_constraints)
     return name() + " does not take linear equality constraints";
   if (qp.has_bounds() && !caps.bounds) return name() + " does not take variable bounds";
+  if (qp.has_bounds() && qp.has_equalities() && !caps.equalities_with_bounds)
+    return name() + " does not take equality constraints and variable bounds together";
   return "";
 }
 
@@ -120,6 +137,7 @@ SolverResult Solver::solve(const QuadraticProgram& qp, const SolverOptions& opti
   result.solve_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.solver = name();
+  if (result.has_duals) project_duals(qp, result);
   if (result.x.size() == qp.num_variables() && result.x.allFinite()) {
     result.objective = qp.objective(result.x);
     result.residuals =

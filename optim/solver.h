@@ -32,6 +32,7 @@ struct SolverCapabilities {
   bool linear_constraints = false;  // l ≤ Ax ≤ u with l < u somewhere
   bool equality_constraints = false;
   bool bounds = false;
+  bool equalities_with_bounds = true;  // both in one problem (Ceres: one or the other)
   bool cones = false;
   bool exact_arithmetic = false;
   bool warm_start = false;

@@ -20,6 +20,7 @@ nlohmann::json capabilities_to_json(const SolverCapabilities& c) {
   return {{"linear_constraints", c.linear_constraints},
           {"equality_constraints", c.equality_constraints},
           {"bounds", c.bounds},
+          {"equalities_with_bounds", c.equalities_with_bounds},
           {"cones", c.cones},
           {"exact_arithmetic", c.exact_arithmetic},
           {"warm_start", c.warm_start},

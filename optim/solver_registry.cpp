@@ -2,6 +2,10 @@
 
 #include <stdexcept>
 
+#include "optim/solvers/ceres_solver.h"
+#include "optim/solvers/cgal_exact_solver.h"
+#include "optim/solvers/clp_solver.h"
+#include "optim/solvers/goldfarb_idnani_solver.h"
 #include "optim/solvers/ipopt_solver.h"
 #include "optim/solvers/nlopt_slsqp_solver.h"
 
@@ -9,8 +13,8 @@ namespace shelfplan {
 
 const std::vector<const Solver*>& all_solvers() {
   static const std::vector<const Solver*> solvers = {
-      &ipopt_solver(),
-      &nlopt_slsqp_solver(),
+      &ipopt_solver(), &nlopt_slsqp_solver(), &cgal_exact_solver(),
+      &ceres_solver(), &clp_solver(),         &goldfarb_idnani_solver(),
   };
   return solvers;
 }
@@ -30,7 +34,7 @@ std::vector<std::string> solver_names() {
 
 const Solver* choose_solver(const QuadraticProgram& qp) {
   // Most robust first; a backend that declines the problem (unsupported_reason) is skipped.
-  static const char* const kPreference[] = {"ipopt", "nlopt-slsqp"};
+  static const char* const kPreference[] = {"shelfplan-gi", "clp", "ipopt", "nlopt-slsqp"};
   for (const char* name : kPreference) {
     const Solver* s = find_solver(name);
     if (s && s->available() && s->unsupported_reason(qp).empty()) return s;

@@ -199,7 +199,8 @@ std::vector<std::string> registered() {
 // The problem features a solver must declare to take `qp`.
 bool capabilities_cover(const SolverCapabilities& caps, const QuadraticProgram& qp) {
   return (!qp.has_cones() || caps.cones) && (!qp.has_inequalities() || caps.linear_constraints) &&
-         (!qp.has_equalities() || caps.equality_constraints) && (!qp.has_bounds() || caps.bounds);
+         (!qp.has_equalities() || caps.equality_constraints) && (!qp.has_bounds() || caps.bounds) &&
+         (!qp.has_equalities() || !qp.has_bounds() || caps.equalities_with_bounds);
 }
 
 using Param = std::tuple<std::string, size_t>;
