@@ -138,4 +138,16 @@ LabelledCloud fuse_depth_images(const std::vector<DepthImage>& images, int strid
   return cloud;
 }
 
+std::vector<std::vector<uint8_t>> cloud_labels_to_images(const std::vector<DepthImage>& images,
+                                                         const std::vector<SegmentLabel>& labels) {
+  std::vector<std::vector<uint8_t>> out;
+  size_t k = 0;
+  for (const auto& img : images) {
+    out.emplace_back(img.depth.size(), static_cast<uint8_t>(SegmentLabel::kNone));
+    for (size_t i = 0; i < img.depth.size(); ++i)
+      if (img.depth[i] > 0 && k < labels.size()) out.back()[i] = static_cast<uint8_t>(labels[k++]);
+  }
+  return out;
+}
+
 }  // namespace shelfplan

@@ -81,4 +81,9 @@ struct LabelledCloud {
 // column) into one cloud.
 LabelledCloud fuse_depth_images(const std::vector<DepthImage>& images, int stride = 1);
 
+// Per-pixel rasters of per-point labels of a cloud made by fuse_depth_images(images, 1) (the
+// same pixel order), e.g. perception's segmentation; pixels without a point are kNone.
+std::vector<std::vector<uint8_t>> cloud_labels_to_images(const std::vector<DepthImage>& images,
+                                                         const std::vector<SegmentLabel>& labels);
+
 }  // namespace shelfplan
