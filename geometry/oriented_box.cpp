@@ -1,6 +1,6 @@
 #include "geometry/oriented_box.h"
 
-#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/convex_hull_2.h>
 #include <CGAL/min_quadrilateral_2.h>
 #include <CGAL/optimal_bounding_box.h>
@@ -10,7 +10,9 @@
 namespace shelfplan {
 
 namespace {
-using Kernel = CGAL::Simple_cartesian<double>;
+// Exact predicates: the convex hulls inside CGAL's box search crash on near-degenerate
+// clouds with a purely floating-point kernel.
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 }  // namespace
 

@@ -414,9 +414,9 @@ PrimitiveFit fit_cylinder(const std::vector<Eigen::Vector3d>& points_in,
   const char* how = "";
   if (!normal_cluster_frame(pts, normals, std::cos(o.cluster_angle_deg * M_PI / 180), &R, &how))
     R = oriented_bounding_box(pts).pose.linear();
-  double best_volume = std::numeric_limits<double>::infinity();
-  Init box_init{};
-  bool have_box_init = false;
+  // Every candidate with its box volume; the two smallest are refined (a can about as tall
+  // as it is wide gives similar volumes, and the second is then often the right one).
+  std::vector<std::pair<double, Init>> ranked;
   for (int k = 0; k < 3; ++k) {
     const Eigen::Vector3d axis = R.col(k);
     const Eigen::Vector3d u = axis.unitOrthogonal(), v = axis.cross(u);
@@ -433,22 +433,15 @@ PrimitiveFit fit_cylinder(const std::vector<Eigen::Vector3d>& points_in,
     }
     Eigen::Vector2d size, center, dir;
     if (!min_area_rectangle(across, &size, &center, &dir)) continue;
-    const double volume = size.x() * size.y() * (hi - lo);
-    if (volume < best_volume) {
-      best_volume = volume;
-      box_init = {axis, mean + center.x() * u + center.y() * v + 0.5 * (lo + hi) * axis,
-                  0.25 * (size.x() + size.y()), hi - lo, "rotated_box"};
-      have_box_init = true;
-    }
+    ranked.push_back({size.x() * size.y() * (hi - lo),
+                      {axis, mean + center.x() * u + center.y() * v + 0.5 * (lo + hi) * axis,
+                       0.25 * (size.x() + size.y()), hi - lo, "rotated_box"}});
   }
-  if (have_box_init) inits.push_back(box_init);
-  // (2) The side's normals are perpendicular to the axis: the least-spread normal direction.
-  {
-    Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
-    for (const auto& n : normals) S += n * n.transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(S);
-    const double r0 = have_box_init ? box_init.radius : 0.03;
-    inits.push_back({es.eigenvectors().col(0), mean, r0, 0.0, "normals_side"});
+  std::sort(ranked.begin(), ranked.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (size_t k = 0; k < ranked.size() && k < 2; ++k) {
+    ranked[k].second.name = k == 0 ? "rotated_box" : "rotated_box_2nd";
+    inits.push_back(ranked[k].second);
   }
   PrimitiveFit best = failed_fit("no cylinder fit converged");
   for (const Init& init : inits) {
