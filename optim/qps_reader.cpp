@@ -82,7 +82,20 @@ class QpsParser {
         if (section_ == Section::kEnd) break;
         continue;
       }
-      data(f);
+      // Free format first; names with spaces (fixed MPS, as in QFORPLAN or QGROW7) only parse
+      // by columns, so a line that fails is read again in the fixed layout. Handlers validate
+      // a whole line before they change anything, so a failed attempt leaves no trace.
+      try {
+        data(f);
+      } catch (const InputError&) {
+        const std::vector<std::string> fixed = split_fixed(line);
+        if (fixed == f || fixed.empty()) throw;
+        try {
+          data(fixed);
+        } catch (const InputError&) {
+          data(f);  // report the free-format error
+        }
+      }
     }
     if (section_ != Section::kEnd) fail("ENDATA", "file ends without ENDATA");
     if (objective_row_.empty()) fail("ROWS", "no objective (N) row");
@@ -102,6 +115,25 @@ class QpsParser {
     std::istringstream s(line);
     std::string w;
     while (s >> w) out.push_back(w);
+    return out;
+  }
+
+  // Fixed MPS fields (1-based columns 2–3, 5–12, 15–22, 25–36, 40–47, 50–61), trimmed, the
+  // empty ones dropped.
+  static std::vector<std::string> split_fixed(const std::string& line) {
+    static const std::pair<size_t, size_t> kFields[] = {{1, 2},   {4, 8},  {14, 8},
+                                                        {24, 12}, {39, 8}, {49, 12}};
+    std::vector<std::string> out;
+    for (const auto& [start, len] : kFields) {
+      if (start >= line.size()) break;
+      std::string f = line.substr(start, len);
+      const size_t b = f.find_first_not_of(" \t");
+      if (b == std::string::npos) continue;
+      f = f.substr(b, f.find_last_not_of(" \t") - b + 1);
+      out.push_back(f);
+    }
+    // Text beyond the last field is not fixed format.
+    if (line.size() > 61 && line.find_first_not_of(" \t", 61) != std::string::npos) return {};
     return out;
   }
 
@@ -214,6 +246,14 @@ class QpsParser {
     if (f.size() >= 2 && f[1] == "'MARKER'") fail("integer variables are not supported");
     if (f.size() != 3 && f.size() != 5) fail("expected: COLUMN ROW VALUE [ROW VALUE]");
     const std::string& name = f[0];
+    std::vector<std::pair<int, double>> values;
+    for (size_t k = 1; k + 1 < f.size(); k += 2) {
+      const int i = row(f[k]);
+      const double v = number(f[k + 1]);
+      if (!std::isfinite(v))
+        fail("coefficient of '" + name + "' in row '" + f[k] + "' is infinite");
+      values.push_back({i, v});
+    }
     // Entries of one column are usually contiguous; a column named again later is still the
     // same column (duplicate entries are caught below).
     auto it = col_index_.find(name);
@@ -224,10 +264,8 @@ class QpsParser {
     }
     const int j = it->second;
     for (size_t k = 1; k + 1 < f.size(); k += 2) {
-      const int i = row(f[k]);
-      const double v = number(f[k + 1]);
-      if (!std::isfinite(v))
-        fail("coefficient of '" + name + "' in row '" + f[k] + "' is infinite");
+      const int i = values[(k - 1) / 2].first;
+      const double v = values[(k - 1) / 2].second;
       if (i == -1) {
         q_[j] += v;
       } else if (i >= 0) {
@@ -247,7 +285,12 @@ class QpsParser {
       start = 1;
     else
       fail("expected: [SET] ROW VALUE [ROW VALUE]");
-    for (size_t k = start; k + 1 < f.size(); k += 2) apply(f[k], number(f[k + 1]));
+    std::vector<double> values;
+    for (size_t k = start; k + 1 < f.size(); k += 2) {
+      row(f[k]);  // validates the name
+      values.push_back(number(f[k + 1]));
+    }
+    for (size_t k = start; k + 1 < f.size(); k += 2) apply(f[k], values[(k - start) / 2]);
   }
 
   void rhs(const std::vector<std::string>& f) {

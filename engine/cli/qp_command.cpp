@@ -24,9 +24,17 @@ class QpCommand : public Command {
     app.add_option("--max-iterations", options_.max_iterations, "Iteration limit")
         ->capture_default_str();
     app.add_flag("--verbose", options_.verbose, "Let the backend print its log");
+    app.add_option("--backend-option", backend_options_,
+                   "Backend-specific KEY=VALUE setting (repeatable), e.g. max_iter=50 for ipopt");
   }
 
   int run(const CommonOptions& common) override {
+    for (const std::string& kv : backend_options_) {
+      const size_t eq = kv.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw InputError("", 0, 0, "--backend-option", "expected KEY=VALUE, got '" + kv + "'");
+      options_.backend[kv.substr(0, eq)] = kv.substr(eq + 1);
+    }
     const QpFile file = read_qp_file(path_);
     const Solver* solver = nullptr;
     try {
@@ -64,6 +72,7 @@ class QpCommand : public Command {
  private:
   std::string path_;
   SolverOptions options_;
+  std::vector<std::string> backend_options_;
 };
 
 }  // namespace

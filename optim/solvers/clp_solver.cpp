@@ -65,7 +65,22 @@ class ClpSolver : public Solver {
     model.setDualTolerance(std::max(1e-10, options.tolerance));
     model.setMaximumIterations(options.max_iterations);
     if (std::isfinite(options.time_limit_s)) model.setMaximumSeconds(options.time_limit_s);
-    model.primal();
+    // CLP's quadratic primal simplex stops at clearly suboptimal points on several
+    // Maros–Meszaros problems (QAFIRO, DUALC1); its barrier (ClpInterior with quadratic
+    // objective, no crossover) is the default. backend option algorithm=primal|barrier|
+    // barrier-crossover chooses.
+    const auto algo = options.backend.find("algorithm");
+    const std::string method = algo == options.backend.end() ? "barrier" : algo->second;
+    if (method == "primal") {
+      model.primal();
+    } else if (method == "barrier" || method == "barrier-crossover") {
+      model.barrier(method == "barrier-crossover");
+    } else {
+      SolverResult bad;
+      bad.status = SolverStatus::kUnsupported;
+      bad.message = "clp: unknown algorithm '" + method + "' (primal, barrier, barrier-crossover)";
+      return bad;
+    }
 
     SolverResult result;
     result.iterations = model.numberIterations();

@@ -114,6 +114,30 @@ TEST(QpsReader, ErrorsNameFileLineAndSection) {
             std::string::npos);
 }
 
+TEST(QpsReader, FixedFormatNamesWithSpaces) {
+  // Columns 2–3, 5–12, 15–22, 25–36, 40–47, 50–61 (as in QFORPLAN of Maros–Meszaros).
+  const QuadraticProgram qp = read_qps_string(
+      "NAME          FIXED\n"
+      "ROWS\n"
+      " N  COST\n"
+      " G  ROW 1\n"
+      "COLUMNS\n"
+      "    X 1       COST               1.0   ROW 1              2.0\n"
+      "    X2        ROW 1              1.0\n"
+      "RHS\n"
+      "    RHS       ROW 1              4.0\n"
+      "BOUNDS\n"
+      " UP BND       X 1                3.0\n"
+      "ENDATA\n",
+      "fixed.qps");
+  ASSERT_EQ(qp.num_variables(), 2);
+  EXPECT_EQ(qp.q()(0), 1);
+  EXPECT_EQ(qp.A()(0, 0), 2);
+  EXPECT_EQ(qp.A()(0, 1), 1);
+  EXPECT_EQ(qp.l()(0), 4);
+  EXPECT_EQ(qp.ub()(0), 3);
+}
+
 TEST(QpsReader, InfinityAndSetNamesAreOptional) {
   const QuadraticProgram qp = read_qps_string(
       std::string(kHeader) + "RHS\n    R1 1e30\nBOUNDS\n UP X 1e31\nENDATA\n", "inf.qps");
