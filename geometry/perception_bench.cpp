@@ -88,7 +88,7 @@ PerceptionBenchReport run_perception_bench(
   DepthNoise noise;
   noise.sigma = o.noise_sigma;
   if (o.noise_sigma <= 0) noise = DepthNoise::none();
-  std::vector<double> pos, rot, dim, time, cpu;
+  std::vector<double> pos, rot, dim, time, cpu, render, segment, fit;
   int type_right = 0;
   for (int i = 0; i < o.count; ++i) {
     Shelf shelf;
@@ -102,6 +102,8 @@ PerceptionBenchReport run_perception_bench(
     c.render_s = w1 - w0;
     c.perceive_s = w2 - w1;
     c.cpu_s = cpu1 - cpu0;
+    c.segment_s = r.segment_time_s;
+    c.fit_s = r.fit_time_s;
     c.cloud_points = static_cast<int>(obs.cloud.size());
     c.status = r.status;
     c.estimate = r.primitive;
@@ -117,6 +119,9 @@ PerceptionBenchReport run_perception_bench(
     }
     time.push_back(c.render_s + c.perceive_s);
     cpu.push_back(c.cpu_s);
+    render.push_back(c.render_s);
+    segment.push_back(c.segment_s);
+    fit.push_back(c.fit_s);
     rep.cases.push_back(c);
     if (progress) progress(i + 1, o.count, rep.cases.back());
   }
@@ -125,6 +130,9 @@ PerceptionBenchReport run_perception_bench(
   rep.dimension_mm = quantiles(dim);
   rep.time_s = quantiles(time);
   rep.cpu_time_s = quantiles(cpu);
+  rep.render_s = quantiles(render);
+  rep.segment_s = quantiles(segment);
+  rep.fit_s = quantiles(fit);
   rep.type_accuracy = o.count > 0 ? static_cast<double>(type_right) / o.count : 0;
   return rep;
 }

@@ -36,6 +36,7 @@ struct PerceptionBenchCase {
   PerceptionErrors errors;
   int cloud_points = 0;
   double render_s = 0, perceive_s = 0;  // wall clock
+  double segment_s = 0, fit_s = 0;      // wall clock parts of perceive_s
   double cpu_s = 0;                     // process CPU time of render + perceive
 };
 
@@ -48,6 +49,7 @@ struct PerceptionBenchReport {
   PerceptionBenchOptions options;
   std::vector<PerceptionBenchCase> cases;
   Quantiles position_mm, rotation_deg, dimension_mm, time_s, cpu_time_s;
+  Quantiles render_s, segment_s, fit_s;  // wall-clock stages
   double type_accuracy = 0;
   int failures = 0;  // scenes where perception returned no estimate
 };

@@ -65,6 +65,9 @@ class BenchPerceptionCommand : public Command {
     row("max dimension error (mm)", rep.dimension_mm, 1);
     row("time per scene, wall (ms)", rep.time_s, 1000);
     row("time per scene, CPU (ms)", rep.cpu_time_s, 1000);
+    row("  render 3 views (ms)", rep.render_s, 1000);
+    row("  segment (ms)", rep.segment_s, 1000);
+    row("  fit (ms)", rep.fit_s, 1000);
     std::printf("type accuracy                %9.1f %%\n", 100 * rep.type_accuracy);
     std::printf("failures (no estimate)       %10d\n", rep.failures);
     // Per object, so that a weak object is visible.
@@ -107,6 +110,9 @@ class BenchPerceptionCommand : public Command {
                                          {"median_time_s", rep.time_s.median},
                                          {"p95_time_s", rep.time_s.p95},
                                          {"median_cpu_time_s", rep.cpu_time_s.median},
+                       {"median_render_time_s", rep.render_s.median},
+                       {"median_segment_time_s", rep.segment_s.median},
+                       {"median_fit_time_s", rep.fit_s.median},
                                          {"position_error_mm", quantiles_json(rep.position_mm)},
                                          {"rotation_error_deg", quantiles_json(rep.rotation_deg)},
                                          {"cases", cases}});
