@@ -13,8 +13,10 @@ const RobotModel& panda_model() {
 
 Eigen::VectorXd panda_ready_posture() {
   Eigen::VectorXd q(panda::kDofs);
-  // Elbow up, forearm level, hand horizontal with the fingers pointing along +x.
-  q << 0.0, -0.3, 0.0, -2.2, 0.0, 3.47, 0.785, 0.0, 0.0;
+  // From the default base (-0.60, 0, -0.40): TCP at (-0.25, 0, 0.30) in the shelf frame, in
+  // front of the opening, fingers pointing into the shelf tilted 17 deg down; the IK solution
+  // farthest from every joint limit (0.36 rad) among 200 seeds.
+  q << 0.844108, -1.39816, -0.209734, -2.45591, -1.02133, 2.09973, -0.0768785, 0.0, 0.0;
   return q;
 }
 

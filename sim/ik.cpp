@@ -1,0 +1,152 @@
+#include "sim/ik.h"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Geometry>
+#include <random>
+
+namespace shelfplan {
+
+const char* to_string(IkStatus s) {
+  switch (s) {
+    case IkStatus::kSolved:
+      return "solved";
+    case IkStatus::kNotReached:
+      return "not_reached";
+    case IkStatus::kRejected:
+      return "rejected";
+  }
+  return "?";
+}
+
+namespace {
+
+// Residual: position error (m), rotation error (angle-axis of R_target^T R, scaled to m),
+// posture deviation. Analytic Jacobian from the geometric Jacobian (exact for the position,
+// first order for the rotation, which is what the tolerance asks for anyway).
+class PoseCost : public ceres::CostFunction {
+ public:
+  PoseCost(const RobotModel& model, const Pose& base, int link, const Pose& target,
+           const Eigen::VectorXd& full, const Eigen::VectorXd& posture, const IkOptions& o)
+      : model_(model),
+        base_(base),
+        link_(link),
+        target_(target),
+        full_(full),
+        posture_(posture),
+        o_(o) {
+    set_num_residuals(6 + o.num_dofs);
+    mutable_parameter_block_sizes()->push_back(o.num_dofs);
+  }
+
+  bool Evaluate(double const* const* params, double* residuals, double** jacobians) const override {
+    const int n = o_.num_dofs;
+    Eigen::VectorXd q = full_;
+    for (int i = 0; i < n; ++i) q[i] = params[0][i];
+    const Pose T = model_.link_pose(base_, q, link_);
+    Eigen::Map<Eigen::VectorXd> r(residuals, 6 + n);
+    r.head<3>() = T.translation() - target_.translation();
+    const Eigen::AngleAxisd aa(target_.linear().transpose() * T.linear());
+    // World-frame rotation error vector.
+    r.segment<3>(3) = o_.rotation_weight * (target_.linear() * (aa.angle() * aa.axis()));
+    const double wp = o_.posture_weight;
+    for (int i = 0; i < n; ++i) r[6 + i] = wp * (q[i] - posture_[i]);
+    if (jacobians && jacobians[0]) {
+      const Jacobian J = model_.jacobian(base_, q, link_);
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> Jr(
+          jacobians[0], 6 + n, n);
+      Jr.setZero();
+      Jr.topRows<3>() = J.topRows<3>().leftCols(n);
+      Jr.middleRows<3>(3) = o_.rotation_weight * J.bottomRows<3>().leftCols(n);
+      for (int i = 0; i < n; ++i) Jr(6 + i, i) = wp;
+    }
+    return true;
+  }
+
+ private:
+  const RobotModel& model_;
+  Pose base_;
+  int link_;
+  Pose target_;
+  Eigen::VectorXd full_, posture_;
+  IkOptions o_;
+};
+
+}  // namespace
+
+IkResult solve_ik(const RobotModel& model, const Pose& base, int link, const Pose& target,
+                  const Eigen::VectorXd& seed, const Eigen::VectorXd& posture, const IkOptions& o,
+                  const std::function<bool(const Eigen::VectorXd&)>& accept) {
+  const int n = o.num_dofs;
+  const Eigen::VectorXd lo = model.lower_limits(), hi = model.upper_limits();
+  std::mt19937_64 rng(o.random_seed);
+  IkResult best;
+  best.q = seed;
+  double best_err = 1e18;
+  bool any_reached = false;
+  for (int s = 0; s < o.seeds; ++s) {
+    Eigen::VectorXd q0 = seed;
+    if (s == 1) q0.head(n) = posture.head(n);
+    if (s >= 2)
+      for (int i = 0; i < n; ++i)
+        q0[i] = std::uniform_real_distribution<double>(lo[i] + o.limit_margin,
+                                                       hi[i] - o.limit_margin)(rng);
+    std::vector<double> x(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i)
+      x[static_cast<size_t>(i)] = std::clamp(q0[i], lo[i] + o.limit_margin, hi[i] - o.limit_margin);
+    // Two passes: with the posture term (picks the solution near the posture), then without
+    // it, so the posture never trades against the pose error.
+    for (const double wp : {o.posture_weight, 0.0}) {
+      IkOptions pass = o;
+      pass.posture_weight = wp;
+      ceres::Problem problem;
+      problem.AddResidualBlock(new PoseCost(model, base, link, target, seed, posture, pass),
+                               nullptr, x.data());
+      for (int i = 0; i < n; ++i) {
+        problem.SetParameterLowerBound(x.data(), i, lo[i] + o.limit_margin);
+        problem.SetParameterUpperBound(x.data(), i, hi[i] - o.limit_margin);
+      }
+      ceres::Solver::Options so;
+      so.linear_solver_type = ceres::DENSE_QR;
+      so.max_num_iterations = o.max_iterations;
+      so.function_tolerance = 1e-14;
+      so.gradient_tolerance = 1e-14;
+      so.parameter_tolerance = 1e-12;
+      so.num_threads = 1;
+      so.logging_type = ceres::SILENT;
+      ceres::Solver::Summary summary;
+      ceres::Solve(so, &problem, &summary);
+    }
+    Eigen::VectorXd q = seed;
+    for (int i = 0; i < n; ++i) q[i] = x[static_cast<size_t>(i)];
+    const Pose T = model.link_pose(base, q, link);
+    const double pe = (T.translation() - target.translation()).norm();
+    const double re = Eigen::AngleAxisd(target.linear().transpose() * T.linear()).angle();
+    best.seeds_tried = s + 1;
+    const bool reached = pe <= o.position_tolerance && re <= o.rotation_tolerance;
+    if (reached) {
+      any_reached = true;
+      if (!accept || accept(q)) {
+        best.status = IkStatus::kSolved;
+        best.q = q;
+        best.position_error = pe;
+        best.rotation_error = re;
+        best.message = "solved from seed " + std::to_string(s);
+        return best;
+      }
+    }
+    const double err = pe + o.rotation_weight * re;
+    if (err < best_err) {
+      best_err = err;
+      best.q = q;
+      best.position_error = pe;
+      best.rotation_error = re;
+    }
+  }
+  best.status = any_reached ? IkStatus::kRejected : IkStatus::kNotReached;
+  best.message = any_reached ? "every solution within tolerance was rejected (collision)"
+                             : "target not reached within tolerance from any seed";
+  return best;
+}
+
+}  // namespace shelfplan

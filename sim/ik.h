@@ -1,0 +1,45 @@
+#pragma once
+// Inverse kinematics as bounded nonlinear least squares (Ceres): a pose residual of one link,
+// the joint limits as parameter bounds, a small posture term; several seeds, the first solution
+// within tolerance that the caller accepts (e.g. collision-free) wins.
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "geometry/pose.h"
+#include "sim/robot_model.h"
+
+namespace shelfplan {
+
+struct IkOptions {
+  int num_dofs = 7;                  // the first num_dofs joints move (the Panda's arm)
+  double rotation_weight = 0.2;      // m per rad in the residual
+  double posture_weight = 1e-2;      // residual weight of (q - posture), per rad
+  double limit_margin = 0.02;        // rad kept from every joint limit
+  double position_tolerance = 1e-3;  // m
+  double rotation_tolerance = 5e-3;  // rad
+  int seeds = 12;  // the given seed, the posture, then uniform random configurations
+  uint64_t random_seed = 1;
+  int max_iterations = 60;
+};
+
+enum class IkStatus { kSolved, kNotReached, kRejected };
+const char* to_string(IkStatus s);
+
+struct IkResult {
+  IkStatus status = IkStatus::kNotReached;
+  Eigen::VectorXd q;  // full configuration (unmoved joints copied from the seed)
+  double position_error = 0, rotation_error = 0;
+  int seeds_tried = 0;
+  std::string message;
+  bool ok() const { return status == IkStatus::kSolved; }
+};
+
+// `accept` (optional) vetoes solutions, e.g. colliding ones; kRejected = reached but vetoed.
+IkResult solve_ik(const RobotModel& model, const Pose& base, int link, const Pose& target,
+                  const Eigen::VectorXd& seed, const Eigen::VectorXd& posture,
+                  const IkOptions& options = {},
+                  const std::function<bool(const Eigen::VectorXd&)>& accept = {});
+
+}  // namespace shelfplan

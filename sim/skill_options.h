@@ -1,0 +1,90 @@
+#pragma once
+// Options shared by the skill executions (HFVC, pick-and-place) and the execution log.
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "geometry/pose.h"
+#include "optim/hfvc/hfvc_synthesis.h"
+#include "sim/controller.h"
+#include "sim/ik.h"
+#include "sim/outcome.h"
+
+namespace shelfplan {
+
+struct SkillOptions {
+  // Free motion.
+  double joint_speed = 1.0;         // rad/s, largest joint speed of planned joint moves
+  double cartesian_speed = 0.08;    // m/s, straight hand moves
+  double collision_margin = 0.005;  // m, planning clearance robot-shelf and robot-object
+  double entry_clearance = 0.10;    // m, TCP in front of the shelf opening before entering
+  double max_approach_tilt = 60.0 * M_PI / 180;  // rad, hand axis tilt from the contact normal
+  // Approach and contact.
+  double precontact_offset = 0.03;   // m off the contact point along its normal
+  double approach_speed = 0.03;      // m/s
+  double approach_overshoot = 0.03;  // m past the contact point before giving up
+  double contact_force = 1.0;        // N on the filtered F/T reading = contact
+  // HFVC loop.
+  int synthesis_period = 1;        // control steps per re-synthesis (1 = every step)
+  double stall_time = 0.1;         // s without improvement of position or rotation = done
+  double stall_grace = 0.3;        // s after contact before the stall rule applies (force build-up)
+  double improve_position = 2e-4;  // m: a smaller decrease is no improvement
+  double improve_rotation = 2e-3;  // rad
+  double hfvc_time_limit = 8.0;    // s
+  // Hand friction the synthesiser assumes, as a fraction of the true finger friction: below 1,
+  // the force QP asks for more normal force than the bare minimum, so a hand contact that must
+  // stick (top slides) keeps a margin against the controller's tracking errors.
+  double hand_friction_factor = 0.5;
+  double synthesis_failure_time = 0.2;  // s of consecutive failed syntheses = fault
+  // After the skill.
+  double retreat_distance = 0.02;  // m back along the approach
+  double settle_time = 0.3;        // s with the hand away before the reached pose is read
+  // Pick-and-place.
+  double grasp_force = 20;         // N per finger
+  double lift_height = 0.04;       // m
+  double place_clearance = 0.005;  // m above the placement when the fingers open
+  double max_grasp_width = 0.075;  // m, object width the open hand takes (opening 0.08)
+  // Faults.
+  double shelf_force_limit = 5.0;        // N normal force robot-shelf
+  double shelf_depth_limit = 0.003;      // m penetration robot-shelf
+  double joint_limit_margin = 0.005;     // rad
+  double torque_saturation_time = 0.02;  // s of clipped torques in a row
+  // Pose estimate fed to HFVC synthesis: ground truth plus Gaussian noise.
+  double pose_noise_position = 0;  // m, per axis
+  double pose_noise_rotation = 0;  // rad, per axis
+  uint64_t noise_seed = 0;
+  // Logging (CSV time series) every `log_period` steps; 0 = no log.
+  int log_period = 0;
+
+  CartesianControllerOptions cartesian;
+  JointControllerOptions joint;
+  IkOptions ik;
+  HfvcOptions hfvc = fast_hfvc_options();
+  // nlopt-slsqp: ~0.5 ms per synthesis here against ~18 ms with Ipopt (docs/sim.md).
+  static HfvcOptions fast_hfvc_options() {
+    HfvcOptions h;
+    h.solver = "nlopt-slsqp";
+    return h;
+  }
+  PreconditionThresholds thresholds;
+};
+
+struct LogRow {
+  double t = 0;
+  std::string phase;
+  Pose object = Pose::Identity();
+  Pose tcp = Pose::Identity();
+  Pose target = Pose::Identity();
+  Vector6d ft = Vector6d::Zero();
+  Eigen::VectorXd q, tau;
+  double hand_object_force = 0, robot_shelf_force = 0;
+};
+
+struct ExecutionLog {
+  std::vector<LogRow> rows;
+  // t, phase, object xyz + quaternion wxyz, tcp xyz + wxyz, target xyz, F/T (6), forces, q, tau.
+  std::string to_csv() const;
+};
+
+}  // namespace shelfplan

@@ -1,0 +1,304 @@
+#include "sim/skill_runner.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <random>
+
+#include "sim/panda.h"
+
+namespace shelfplan {
+
+Eigen::Matrix3d frame_from_z(const Eigen::Vector3d& z_in, double roll) {
+  const Eigen::Vector3d z = z_in.normalized();
+  const Eigen::Vector3d ref =
+      std::abs(z.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d x = ref.cross(z).normalized();
+  Eigen::Matrix3d R;
+  R.col(0) = x;
+  R.col(1) = z.cross(x);
+  R.col(2) = z;
+  return R * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+
+SkillRunner::SkillRunner(World& world, const SkillOptions& options, Outcome* outcome,
+                         ExecutionLog* log)
+    : world_(world),
+      options_(options),
+      outcome_(outcome),
+      log_(log),
+      cartesian_(world.model(), world.spec().robot_base, world.tcp_link(), panda::kArmDofs,
+                 options.cartesian),
+      joint_(world.model(), world.spec().robot_base, panda::kArmDofs, options.joint),
+      checker_(world.model(), world.spec().robot_base, world.spec().shelf, world.spec().object,
+               world.object_pose()),
+      noise_state_(options.noise_seed) {
+  cartesian_.reset(world.tcp_pose(), world.q());
+  fingers_.mode = FingerCommand::Mode::kPosition;
+  fingers_.position = world.q()[panda::kFingerDof0];
+  cartesian_.set_fingers(fingers_);
+  joint_.set_fingers(fingers_);
+}
+
+void SkillRunner::set_fingers(const FingerCommand& f) {
+  fingers_ = f;
+  cartesian_.set_fingers(f);
+  joint_.set_fingers(f);
+}
+
+void SkillRunner::fault(Fault f, const std::string& message) {
+  if (!outcome_->has_fault(f)) outcome_->faults.push_back(f);
+  if (outcome_->status != ExecutionStatus::kFault) {
+    outcome_->status = ExecutionStatus::kFault;
+    outcome_->message = phase_ + ": " + message;
+  }
+}
+
+bool SkillRunner::check_faults(bool saturated) {
+  const World& w = world_;
+  const ContactSummary& c = w.contacts();
+  char buf[160];
+  if (c.robot_shelf_force > options_.shelf_force_limit ||
+      c.robot_shelf_depth > options_.shelf_depth_limit) {
+    std::snprintf(buf, sizeof buf, "%s touches the shelf (%.1f N, %.1f mm)",
+                  c.robot_shelf_link.c_str(), c.robot_shelf_force, 1e3 * c.robot_shelf_depth);
+    fault(Fault::kRobotShelfCollision, buf);
+  }
+  const RobotModel& m = w.model();
+  for (int d = 0; d < panda::kArmDofs; ++d) {
+    const RobotLink& l = m.link(m.dof_link(d));
+    if (w.q()[d] < l.lower + options_.joint_limit_margin ||
+        w.q()[d] > l.upper - options_.joint_limit_margin) {
+      std::snprintf(buf, sizeof buf, "%s at its limit (%.3f rad)", l.joint_name.c_str(), w.q()[d]);
+      fault(Fault::kJointLimit, buf);
+      break;
+    }
+  }
+  if (saturated) {
+    if (saturated_since_ < 0) saturated_since_ = w.time();
+    if (w.time() - saturated_since_ >= options_.torque_saturation_time)
+      fault(Fault::kTorqueLimit, "joint torques clipped at their limits");
+  } else {
+    saturated_since_ = -1;
+  }
+  const Eigen::Vector3d p = w.object_pose().translation();
+  const Shelf& s = w.spec().shelf;
+  if (p.z() < -0.02 || std::abs(p.x()) > s.depth() / 2 + 0.01 ||
+      std::abs(p.y()) > s.width() / 2 + 0.01)
+    fault(Fault::kObjectOffShelf, "the object left the shelf floor");
+  return !faulted();
+}
+
+void SkillRunner::log_row(const Eigen::VectorXd& tau) {
+  if (!log_ || options_.log_period <= 0 || world_.steps() % options_.log_period != 0) return;
+  LogRow r;
+  r.t = world_.time();
+  r.phase = phase_;
+  r.object = world_.object_pose();
+  r.tcp = world_.tcp_pose();
+  r.target = cartesian_.target();
+  r.ft = world_.ft_filtered();
+  r.q = world_.q();
+  r.tau = tau;
+  r.hand_object_force = world_.contacts().hand_object_force;
+  r.robot_shelf_force = world_.contacts().robot_shelf_force;
+  log_->rows.push_back(std::move(r));
+}
+
+bool SkillRunner::step(const Eigen::VectorXd& tau, bool saturated) {
+  world_.set_joint_torques(tau);
+  world_.step();
+  ++outcome_->steps;
+  log_row(tau);
+  if (hook_) hook_();
+  return check_faults(saturated);
+}
+
+bool SkillRunner::cartesian_step() {
+  ControlInfo info;
+  const Eigen::VectorXd tau =
+      cartesian_.torques(world_.q(), world_.qd(), world_.options().dt, &info);
+  return step(tau, info.saturated);
+}
+
+bool SkillRunner::hold(double seconds) {
+  cartesian_.set_command(HandCommand::hold());
+  const long n = std::lround(seconds / world_.options().dt);
+  for (long k = 0; k < n; ++k)
+    if (!cartesian_step()) return false;
+  return true;
+}
+
+bool SkillRunner::move_line(const Pose& goal, double speed, double settle) {
+  cartesian_.set_command(HandCommand::hold());
+  const Pose start = cartesian_.target();
+  const double dist = (goal.translation() - start.translation()).norm();
+  const double ang = rotation_angle(start.linear().transpose() * goal.linear());
+  const double duration = std::max({dist / speed, ang / 0.5, 0.05});
+  const long n = std::lround(duration / world_.options().dt);
+  const Eigen::Quaterniond q0(start.linear()), q1(goal.linear());
+  for (long k = 1; k <= n; ++k) {
+    const double s = static_cast<double>(k) / n;
+    const double smooth = s * s * (3 - 2 * s);
+    Pose T = Pose::Identity();
+    T.translation() = start.translation() + smooth * (goal.translation() - start.translation());
+    T.linear() = q0.slerp(smooth, q1).toRotationMatrix();
+    cartesian_.set_target(T);
+    if (!cartesian_step()) return false;
+  }
+  cartesian_.set_target(goal);
+  return hold(settle);
+}
+
+bool SkillRunner::move_joints(const Eigen::VectorXd& q_goal) {
+  const Eigen::VectorXd q0 = world_.q();
+  const int na = panda::kArmDofs;
+  const double span = (q_goal.head(na) - q0.head(na)).cwiseAbs().maxCoeff();
+  // Minimum jerk: peak speed 1.875 span / T.
+  const double T = std::max(0.3, 1.875 * span / options_.joint_speed);
+  const double dt = world_.options().dt;
+  const long n = std::lround(T / dt);
+  const int nd = world_.num_dofs();
+  for (long k = 1; k <= n + 200; ++k) {
+    const double s = std::min(1.0, static_cast<double>(k) / n);
+    const double p = s * s * s * (10 - 15 * s + 6 * s * s);
+    const double v = k <= n ? (30 * s * s - 60 * s * s * s + 30 * s * s * s * s) / T : 0;
+    const double a = k <= n ? (60 * s - 180 * s * s + 120 * s * s * s) / (T * T) : 0;
+    Eigen::VectorXd qd_des = Eigen::VectorXd::Zero(nd), qdd_des = Eigen::VectorXd::Zero(nd);
+    Eigen::VectorXd q_des = world_.q();
+    q_des.head(na) = q0.head(na) + p * (q_goal.head(na) - q0.head(na));
+    qd_des.head(na) = v * (q_goal.head(na) - q0.head(na));
+    qdd_des.head(na) = a * (q_goal.head(na) - q0.head(na));
+    bool sat = false;
+    const Eigen::VectorXd tau =
+        joint_.torques(world_.q(), world_.qd(), q_des, qd_des, qdd_des, &sat);
+    if (!step(tau, sat)) return false;
+  }
+  cartesian_.reset(world_.tcp_pose(), q_goal);
+  return true;
+}
+
+bool SkillRunner::follow_waypoints(const std::vector<Eigen::VectorXd>& wps, double tcp_speed) {
+  if (wps.size() < 2) return true;
+  const double dt = world_.options().dt;
+  const int na = panda::kArmDofs, nd = world_.num_dofs();
+  const RobotModel& m = world_.model();
+  const Pose& base = world_.spec().robot_base;
+  for (size_t i = 0; i + 1 < wps.size(); ++i) {
+    const double len = (m.link_pose(base, wps[i + 1], world_.tcp_link()).translation() -
+                        m.link_pose(base, wps[i], world_.tcp_link()).translation())
+                           .norm();
+    const double T = std::max(len / tcp_speed, 0.02);
+    const long n = std::max(1L, std::lround(T / dt));
+    const Eigen::VectorXd vel = (wps[i + 1] - wps[i]) / T;
+    for (long k = 1; k <= n; ++k) {
+      const double s = static_cast<double>(k) / n;
+      Eigen::VectorXd q_des = world_.q(), qd_des = Eigen::VectorXd::Zero(nd);
+      q_des.head(na) = wps[i].head(na) + s * (wps[i + 1].head(na) - wps[i].head(na));
+      qd_des.head(na) = vel.head(na);
+      bool sat = false;
+      const Eigen::VectorXd tau =
+          joint_.torques(world_.q(), world_.qd(), q_des, qd_des, Eigen::VectorXd::Zero(nd), &sat);
+      if (!step(tau, sat)) return false;
+    }
+  }
+  // Settle on the last waypoint.
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(nd);
+  for (int k = 0; k < 150; ++k) {
+    Eigen::VectorXd q_des = world_.q();
+    q_des.head(na) = wps.back().head(na);
+    bool sat = false;
+    const Eigen::VectorXd tau = joint_.torques(world_.q(), world_.qd(), q_des, zero, zero, &sat);
+    if (!step(tau, sat)) return false;
+  }
+  cartesian_.reset(m.link_pose(base, wps.back(), world_.tcp_link()), wps.back());
+  return true;
+}
+
+std::optional<ApproachPlan> SkillRunner::plan_approach(const std::vector<Pose>& goals,
+                                                       bool include_object, double fingers,
+                                                       std::string* why) {
+  const RobotModel& m = world_.model();
+  const Pose& base = world_.spec().robot_base;
+  const int tcp = world_.tcp_link();
+  const double margin = options_.collision_margin;
+  checker_.set_object_pose(world_.object_pose());
+  auto free = [&](const Eigen::VectorXd& q) {
+    return !checker_.check(q, margin, include_object).collides;
+  };
+  Eigen::VectorXd posture = panda_ready_posture();
+  posture[panda::kFingerDof0] = posture[panda::kFingerDof1] = fingers;
+  const double front = -world_.spec().shelf.depth() / 2;
+  std::string last = "no candidate pose";
+  for (const Pose& goal : goals) {
+    Eigen::VectorXd seed = world_.q();
+    seed[panda::kFingerDof0] = seed[panda::kFingerDof1] = fingers;
+    const IkResult g = solve_ik(m, base, tcp, goal, seed, posture, options_.ik, free);
+    if (!g.ok()) {
+      last = std::string("goal pose: ") + g.message;
+      continue;
+    }
+    // Entry: the same orientation in front of the opening; then a straight line in, solved
+    // backwards from the goal so the line stays on the goal's IK branch.
+    Pose entry = goal;
+    entry.translation().x() = std::min(goal.translation().x(), front - options_.entry_clearance);
+    const double len = (goal.translation() - entry.translation()).norm();
+    const int steps = std::max(1, static_cast<int>(std::ceil(len / 0.01)));
+    std::vector<Eigen::VectorXd> line{g.q};
+    IkOptions local = options_.ik;
+    local.seeds = 2;
+    bool ok = true;
+    for (int k = steps - 1; k >= 0 && ok; --k) {
+      Pose T = goal;
+      T.translation() =
+          entry.translation() + (goal.translation() - entry.translation()) * k / steps;
+      const IkResult r = solve_ik(m, base, tcp, T, line.back(), line.back(), local, free);
+      if (!r.ok() || (r.q - line.back()).cwiseAbs().maxCoeff() > 0.3) {
+        ok = false;
+        last = "straight entry blocked or discontinuous";
+        break;
+      }
+      line.push_back(r.q);
+    }
+    if (!ok) continue;
+    std::reverse(line.begin(), line.end());
+    const CollisionReport seg = checker_.check_segment(world_.q(), line.front(), margin, true);
+    if (seg.collides) {
+      last = "joint move to the entry pose collides (" + seg.robot_link + ")";
+      continue;
+    }
+    ApproachPlan plan;
+    plan.entry = line.front();
+    plan.line = std::move(line);
+    plan.goal_tcp = goal;
+    return plan;
+  }
+  if (why) *why = last;
+  return std::nullopt;
+}
+
+Pose SkillRunner::estimate_object_pose() {
+  Pose T = world_.object_pose();
+  if (options_.pose_noise_position <= 0 && options_.pose_noise_rotation <= 0) return T;
+  std::mt19937_64 rng(noise_state_++);
+  std::normal_distribution<double> n(0, 1);
+  Eigen::Vector3d dp(n(rng), n(rng), n(rng)), dr(n(rng), n(rng), n(rng));
+  T.translation() += options_.pose_noise_position * dp;
+  dr *= options_.pose_noise_rotation;
+  if (dr.norm() > 0)
+    T.linear() = Eigen::AngleAxisd(dr.norm(), dr.normalized()).toRotationMatrix() * T.linear();
+  return T;
+}
+
+void SkillRunner::finish(double retreat_distance) {
+  if (!faulted() && retreat_distance > 0) {
+    phase_ = "retreat";
+    Pose back = world_.tcp_pose();
+    back.translation() -= retreat_distance * back.linear().col(2);
+    if (move_line(back, options_.cartesian_speed, 0.0)) {
+      phase_ = "settle";
+      hold(options_.settle_time);
+    }
+  }
+}
+
+}  // namespace shelfplan

@@ -1,0 +1,89 @@
+#pragma once
+// The machinery every skill execution shares: stepping the world under a controller while
+// watching for faults, logging, joint and straight-line moves, and planning collision-free
+// approach configurations (IK + collision checks, entering the shelf through its open front).
+#include <Eigen/Core>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/collision_checker.h"
+#include "sim/controller.h"
+#include "sim/skill_options.h"
+#include "sim/world.h"
+
+namespace shelfplan {
+
+// Rotation whose z axis is `z`, with a deterministic x axis, turned by `roll` about z.
+Eigen::Matrix3d frame_from_z(const Eigen::Vector3d& z, double roll);
+
+// A planned way to put the TCP at a pose inside the shelf: a joint move to `entry` (in front of
+// the opening, same orientation), then the joint waypoints of a straight TCP line to `goal`.
+struct ApproachPlan {
+  Eigen::VectorXd entry;
+  std::vector<Eigen::VectorXd> line;  // entry .. goal, 1 cm apart (goal last)
+  Pose goal_tcp = Pose::Identity();
+};
+
+class SkillRunner {
+ public:
+  SkillRunner(World& world, const SkillOptions& options, Outcome* outcome, ExecutionLog* log);
+
+  World& world() { return world_; }
+  const SkillOptions& options() const { return options_; }
+  CartesianController& cartesian() { return cartesian_; }
+  const CollisionChecker& checker() const { return checker_; }
+  void set_phase(const std::string& phase) { phase_ = phase; }
+  void set_fingers(const FingerCommand& f);
+  const FingerCommand& fingers() const { return fingers_; }
+
+  // One control step under the Cartesian controller. False when a fault stopped the skill.
+  bool cartesian_step();
+  // Steps with explicit torques (already limited). False on a fault.
+  bool step(const Eigen::VectorXd& tau, bool saturated);
+  // Cartesian hold / straight move of the target to `goal` at the Cartesian speed, then `settle`
+  // seconds of holding. False on a fault.
+  bool hold(double seconds);
+  bool move_line(const Pose& goal, double speed, double settle);
+  // Joint-space moves (joint controller): minimum-jerk to q, or through waypoints at `speed`
+  // (TCP m/s between 1 cm waypoints). Leaves the Cartesian controller holding the final pose.
+  bool move_joints(const Eigen::VectorXd& q);
+  bool follow_waypoints(const std::vector<Eigen::VectorXd>& waypoints, double tcp_speed);
+
+  // Plans the TCP to `goal` (world) through the shelf's open front; candidates turn the hand
+  // about its axis (rolls) — the first collision-free, reachable one wins. `include_object`
+  // false ignores the object (grasps, whose fingers straddle it).
+  // `fingers` is the finger opening (per finger) assumed for the collision checks.
+  std::optional<ApproachPlan> plan_approach(const std::vector<Pose>& goals, bool include_object,
+                                            double fingers, std::string* why);
+  // Called after every step (e.g. grasp monitoring); may call fault().
+  void set_step_hook(std::function<void()> hook) { hook_ = std::move(hook); }
+
+  // The object pose estimate given to the synthesiser: truth plus the configured noise.
+  Pose estimate_object_pose();
+
+  void fault(Fault f, const std::string& message);
+  bool faulted() const { return outcome_->status == ExecutionStatus::kFault; }
+  // Reads the reached pose after retreating `distance` along -z_tcp and settling.
+  void finish(double retreat_distance);
+
+ private:
+  bool check_faults(bool saturated);
+  void log_row(const Eigen::VectorXd& tau);
+
+  World& world_;
+  SkillOptions options_;
+  Outcome* outcome_;
+  ExecutionLog* log_;
+  CartesianController cartesian_;
+  JointController joint_;
+  CollisionChecker checker_;
+  FingerCommand fingers_;
+  std::string phase_ = "start";
+  double saturated_since_ = -1;
+  uint64_t noise_state_ = 0;
+  std::function<void()> hook_;
+};
+
+}  // namespace shelfplan

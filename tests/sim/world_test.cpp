@@ -1,0 +1,94 @@
+// World physics, compensation, control and save/restore.
+#include <gtest/gtest.h>
+
+#include "sim/controller.h"
+#include "sim/panda.h"
+#include "sim/world.h"
+
+namespace shelfplan {
+namespace {
+
+WorldSpec box_world() {
+  WorldSpec spec;
+  spec.robot_base.translation() << -0.60, 0, -0.40;
+  spec.object.primitive = Primitive::cuboid(0.06, 0.10, 0.08);
+  spec.object.mass = 0.3;
+  spec.object.friction = 0.4;
+  spec.object_pose.translation() << -0.08, 0, 0.04;
+  return spec;
+}
+
+TEST(World, GravityCompensationHoldsPosture) {
+  World w(box_world());
+  const RobotModel& m = w.model();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.num_dofs());
+  const Pose start = w.tcp_pose();
+  for (int k = 0; k < 2000; ++k) {  // 2 s
+    w.set_joint_torques(
+        m.inverse_dynamics(w.spec().robot_base, w.q(), w.qd(), zero, w.options().gravity));
+    w.step();
+  }
+  EXPECT_LT((w.tcp_pose().translation() - start.translation()).norm(), 1e-3);
+  // Without compensation the arm falls: the test can fail.
+  World fall(box_world());
+  for (int k = 0; k < 200; ++k) fall.step();
+  EXPECT_GT((fall.tcp_pose().translation() - start.translation()).norm(), 1e-2);
+}
+
+TEST(World, ObjectRestsOnTheFloor) {
+  World w(box_world());
+  for (int k = 0; k < 500; ++k) w.step();
+  EXPECT_NEAR(w.object_pose().translation().z(), 0.04, 2e-3);
+  EXPECT_LT(w.object_linear_velocity().norm(), 1e-3);
+  EXPECT_NEAR(w.contacts().object_shelf_force, 0.3 * 9.81, 0.05 * 0.3 * 9.81);
+}
+
+TEST(World, CartesianControllerTracksAVelocity) {
+  World w(box_world());
+  CartesianController c(w.model(), w.spec().robot_base, w.tcp_link(), panda::kArmDofs);
+  c.reset(w.tcp_pose(), w.q());
+  Vector6d v = Vector6d::Zero();
+  v[0] = 0.05;  // 5 cm/s along the TCP's x
+  c.set_command(HandCommand::velocity(v));
+  const Pose start = w.tcp_pose();
+  for (int k = 0; k < 1000; ++k) {
+    w.set_joint_torques(c.torques(w.q(), w.qd(), w.options().dt));
+    w.step();
+  }
+  const Eigen::Vector3d moved =
+      start.linear().transpose() * (w.tcp_pose().translation() - start.translation());
+  EXPECT_NEAR(moved.x(), 0.05, 0.006);  // lag D v / S_v = 1.7 mm plus transient
+  EXPECT_LT(std::abs(moved.y()) + std::abs(moved.z()), 0.01);
+}
+
+TEST(World, RestoreGivesBackTheSameStateBitForBit) {
+  World w(box_world());
+  CartesianController c(w.model(), w.spec().robot_base, w.tcp_link(), panda::kArmDofs);
+  c.reset(w.tcp_pose(), w.q());
+  Vector6d v = Vector6d::Zero();
+  v[2] = 0.03;
+  c.set_command(HandCommand::velocity(v));
+  auto run = [&](int n) {
+    for (int k = 0; k < n; ++k) {
+      w.set_joint_torques(c.torques(w.q(), w.qd(), w.options().dt));
+      w.step();
+    }
+  };
+  run(300);
+  const Pose target = c.target();
+  const WorldState saved = w.save();
+  run(700);
+  const WorldState a = w.save();
+  w.restore(saved);
+  EXPECT_TRUE(w.save() == saved);
+  c.set_target(target);
+  run(700);
+  const WorldState b = w.save();
+  EXPECT_TRUE(a == b);
+  EXPECT_EQ(a.q, b.q);
+  EXPECT_EQ(a.object_pose.matrix(), b.object_pose.matrix());
+  EXPECT_FALSE(a == saved);  // the run did change the state
+}
+
+}  // namespace
+}  // namespace shelfplan
