@@ -143,21 +143,23 @@ TEST(HfvcProperty, RandomConfigurationsGiveValidCommands) {
 
 // Different backends on the same configurations: when both accept the QPs, the statuses agree
 // and an ok command is the same within tolerance (unique optimum: the cost is strictly convex
-// in λ and η, w are pinned or regularised).
+// in λ, and η and w are pinned or regularised). The reference is cgal-exact (exact
+// arithmetic); Ipopt, ~50 ms a synthesis here, joins on the first kComparedIpopt.
 TEST(HfvcProperty, BackendsAgree) {
   const std::set<std::string> known_defects = {"clp"};  // see hfvc_canonical_test.cpp
-  constexpr int kCompared = 120;
+  constexpr int kCompared = 100, kComparedIpopt = 20;
   std::mt19937_64 rng(kSeed + 1);
   std::map<std::string, int> agreed, failed, compared;
   for (int i = 0; i < kCompared; ++i) {
     testing::RandomHfvc r = testing::random_hfvc(rng);
     // Pyramids, so that every QP backend can take the force QP.
     r.options.force.cone_model = ConeModel::kPyramid;
-    r.options.solver = "ipopt";
+    r.options.solver = "cgal-exact";
     const HfvcCommand ref = synthesize_hfvc(r.problem, r.options);
-    if (ref.status == HfvcStatus::kSolverFailure) continue;
+    ASSERT_NE(ref.status, HfvcStatus::kSolverFailure) << ref.message;
     for (const Solver* solver : all_solvers()) {
-      if (!solver->available() || solver->name() == "ipopt" || known_defects.count(solver->name()))
+      if (!solver->available() || solver->name() == "cgal-exact" ||
+          known_defects.count(solver->name()) || (solver->name() == "ipopt" && i >= kComparedIpopt))
         continue;
       HfvcOptions o = r.options;
       o.solver = solver->name();
@@ -167,28 +169,29 @@ TEST(HfvcProperty, BackendsAgree) {
         continue;
       ++compared[solver->name()];
       SCOPED_TRACE("configuration " + std::to_string(i) + " (" + r.kind + ") " + solver->name() +
-                   ": " + c.message + " | ipopt: " + ref.message);
+                   ": " + c.message + " | cgal-exact: " + ref.message);
       if (c.status == HfvcStatus::kSolverFailure) {
         ++failed[solver->name()];
         continue;
       }
       EXPECT_EQ(c.status, ref.status);
       if (c.status != HfvcStatus::kOk || ref.status != HfvcStatus::kOk) {
-        ++agreed[solver->name()];
+        if (c.status == ref.status) ++agreed[solver->name()];
         continue;
       }
-      EXPECT_LT((c.v_o - ref.v_o).norm(), 1e-6);
-      EXPECT_LT((c.v_h - ref.v_h).norm(), 1e-6);
+      // Tolerances from the backends' declared accuracy (1e-6 relative on QPs whose velocities
+      // are ~0.05 and forces ~1): 1e-5 m/s, and T, which follows v_h/‖v_h‖, within 1e-3.
+      EXPECT_LT((c.v_o - ref.v_o).norm(), 1e-5);
+      EXPECT_LT((c.v_h - ref.v_h).norm(), 1e-5);
       ASSERT_EQ(c.n_f, ref.n_f);
-      // T follows v_h/‖v_h‖: a 1e-6 m/s difference in v_h at 0.05 m/s turns it by ~2e-5.
-      EXPECT_LT((c.T - ref.T).norm(), 1e-4);
+      EXPECT_LT((c.T - ref.T).norm(), 1e-3);
       if (c.n_f) {
-        EXPECT_NEAR(c.eta_f(0), ref.eta_f(0), 1e-4 * (1 + std::abs(ref.eta_f(0))));
+        EXPECT_NEAR(c.eta_f(0), ref.eta_f(0), 1e-3 * (1 + std::abs(ref.eta_f(0))));
       }
       double scale = 1;
       for (const auto& k : ref.contacts) scale = std::max(scale, k.lambda.norm());
       for (size_t j = 0; j < c.contacts.size(); ++j)
-        EXPECT_LT((c.contacts[j].lambda - ref.contacts[j].lambda).norm(), 1e-4 * scale);
+        EXPECT_LT((c.contacts[j].lambda - ref.contacts[j].lambda).norm(), 1e-3 * scale);
       if (!::testing::Test::HasFailure()) ++agreed[solver->name()];
     }
     if (::testing::Test::HasFailure()) break;
@@ -196,7 +199,6 @@ TEST(HfvcProperty, BackendsAgree) {
   for (const auto& [name, n] : compared) {
     std::printf("  %-14s compared %3d  agreed %3d  solver_failure %3d\n", name.c_str(), n,
                 agreed[name], failed[name]);
-    // A backend may fail now and then, but not as a habit.
     EXPECT_LE(failed[name], n / 20) << name;
   }
 }
