@@ -1,0 +1,116 @@
+// `shelfplan execute TASK --skill hfvc --param K --params FILE`: runs one skill parameter in the
+// Bullet world built from the task's start state and prints the outcome (docs/sim.md).
+#include <cstdio>
+
+#include "engine/cli/command.h"
+#include "engine/cli/output.h"
+#include "engine/task_problem.h"
+#include "geometry/input_error.h"
+#include "sim/hfvc_skill.h"
+#include "sim/skill_parameters.h"
+
+namespace shelfplan::cli {
+namespace {
+
+class ExecuteCommand : public Command {
+ public:
+  void configure(CLI::App& app) override {
+    app.add_option("task", path_, "Task problem file (its start state is simulated)")->required();
+    app.add_option("--skill", skill_, "hfvc or pick-place")
+        ->check(CLI::IsMember({"hfvc", "pick-place"}))
+        ->required();
+    app.add_option("--param", index_, "Index of the parameter in --params")->required();
+    app.add_option("--params", params_, "Skill parameter file (docs/sim.md)")->required();
+    app.add_option("--log", log_, "CSV time series of poses, forces, torques");
+    app.add_option("--png", png_, "Directory for PNG frames (not built yet)");
+    app.add_option("--noise-position", noise_p_, "Pose-estimate noise std (m)");
+    app.add_option("--noise-rotation", noise_r_, "Pose-estimate noise std (rad)");
+    app.add_option("--synthesis-period", period_, "Control steps per HFVC re-synthesis");
+  }
+
+  int run(const CommonOptions& common) override {
+    if (!png_.empty())
+      throw InputError("", 0, 0, "--png",
+                       "PNG frames are not built yet (sim/ has no renderer hooked up)");
+    if (skill_ == "pick-place")
+      throw InputError("", 0, 0, "--skill",
+                       "pick-place execution is not built yet; only hfvc runs");
+    const TaskProblem task = load_task_problem(path_);
+    WorldSpec spec;
+    spec.shelf = task.shelf;
+    spec.object = task.object;
+    spec.object_pose = task.start;
+    spec.robot_base = Pose::Identity();
+    spec.robot_base.translation() = task.robot.base_position;
+    spec.robot_base.linear() =
+        Eigen::AngleAxisd(task.robot.base_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const std::vector<HfvcParameter> params = load_hfvc_parameters(params_, task.start);
+    if (index_ < 0 || index_ >= static_cast<int>(params.size()))
+      throw InputError(
+          params_, 0, 0, "--param",
+          "index out of range (the file has " + std::to_string(params.size()) + " parameters)");
+    SkillOptions options;
+    if (!common.solver.empty()) options.hfvc.solver = common.solver;
+    options.pose_noise_position = noise_p_;
+    options.pose_noise_rotation = noise_r_;
+    options.noise_seed = common.seed_given ? common.seed : task.seed;
+    options.synthesis_period = period_;
+    options.log_period = log_.empty() ? 0 : 10;
+    World world(spec);
+    ExecutionLog log;
+    Progress(common.quiet).line("executing " + params[static_cast<size_t>(index_)].label);
+    const Outcome out = execute_hfvc(world, params[static_cast<size_t>(index_)], options, &log);
+    std::printf("skill          hfvc  %s\n", params[static_cast<size_t>(index_)].label.c_str());
+    std::printf("status         %s  %s\n", to_string(out.status), out.message.c_str());
+    std::printf("start          %s\n", format_pose(out.start_pose).c_str());
+    std::printf("subgoal        %s\n", format_pose(out.subgoal).c_str());
+    std::printf("reached        %s\n", format_pose(out.reached_pose).c_str());
+    std::printf("ADD            %.4f m   up axis %.1f deg\n", out.add_to_subgoal,
+                out.up_axis_angle * 180 / M_PI);
+    std::string faults;
+    nlohmann::json jf = nlohmann::json::array();
+    for (Fault f : out.faults) {
+      faults += std::string(faults.empty() ? "" : ", ") + to_string(f);
+      jf.push_back(to_string(f));
+    }
+    std::printf("faults         %s\n", faults.empty() ? "none" : faults.c_str());
+    std::printf("preconditions  %s\n", out.preconditions_satisfied ? "satisfied" : "not satisfied");
+    std::printf(
+        "time           %.2f s simulated, %.2f s wall, %ld syntheses (%ld failed, %.1f ms each)\n",
+        out.sim_time_s, out.wall_time_s, out.syntheses, out.synthesis_failures,
+        out.syntheses ? 1e3 * out.synthesis_time_s / out.syntheses : 0.0);
+    if (!log_.empty()) write_text_file(log_, log.to_csv());
+    if (!common.json_path.empty()) {
+      write_json_file(common.json_path, {{"skill", "hfvc"},
+                                         {"label", params[static_cast<size_t>(index_)].label},
+                                         {"status", to_string(out.status)},
+                                         {"message", out.message},
+                                         {"preconditions_satisfied", out.preconditions_satisfied},
+                                         {"reached_pose", pose_to_json(out.reached_pose)},
+                                         {"start_pose", pose_to_json(out.start_pose)},
+                                         {"subgoal", pose_to_json(out.subgoal)},
+                                         {"add_to_subgoal_m", out.add_to_subgoal},
+                                         {"up_axis_angle_rad", out.up_axis_angle},
+                                         {"faults", jf},
+                                         {"sim_time_s", out.sim_time_s},
+                                         {"wall_time_s", out.wall_time_s},
+                                         {"cpu_time_s", out.cpu_time_s},
+                                         {"syntheses", out.syntheses},
+                                         {"synthesis_failures", out.synthesis_failures},
+                                         {"synthesis_time_s", out.synthesis_time_s},
+                                         {"hfvc_solver", options.hfvc.solver}});
+    }
+    return out.preconditions_satisfied ? kExitOk : kExitTaskFailed;
+  }
+
+ private:
+  std::string path_, skill_, params_, log_, png_;
+  int index_ = 0, period_ = 1;
+  double noise_p_ = 0, noise_r_ = 0;
+};
+
+}  // namespace
+
+SHELFPLAN_REGISTER_COMMAND(ExecuteCommand, "execute", "Execute one skill parameter in simulation")
+
+}  // namespace shelfplan::cli
