@@ -13,6 +13,7 @@
 #include <set>
 
 #include "optim/hfvc/hfvc_problem.h"
+#include "optim/qp_yaml.h"
 #include "optim/solver_registry.h"
 
 namespace shelfplan {
@@ -252,6 +253,47 @@ TEST(HfvcCanonical, ExpectedBehaviourOnEveryBackendWithPyramids) {
       run_expectation(name, ex, f);
     }
   }
+}
+
+}  // namespace
+}  // namespace shelfplan
+
+namespace shelfplan {
+namespace {
+
+// problems/qp/hfvc/*.yaml are the force QPs of the canonical problems, exported with
+//   shelfplan hfvc problems/hfvc/NAME.yaml --solver S --export-qp problems/qp/hfvc/NAME.yaml
+// (S = cgal-exact for pyramid files, ipopt for second-order cones; docs/hfvc.md). They must
+// stay in step with the synthesis: rebuild each QP and compare.
+TEST(HfvcCanonical, ExportedForceQpsMatchTheSynthesis) {
+  int checked = 0;
+  for (const auto& [name, ex] : expectations()) {
+    SCOPED_TRACE(name);
+    HfvcProblemFile f = load_hfvc_problem(problem_path(name));
+    f.options.solver = f.options.force.cone_model == ConeModel::kPyramid ? "cgal-exact" : "ipopt";
+    f.options.keep_qps = true;
+    const HfvcCommand c = synthesize_hfvc(f.problem, f.options);
+    ASSERT_TRUE(c.force_qp.has_value());
+    const QpFile stored = read_qp_yaml_file(std::string(SHELFPLAN_SOURCE_DIR) +
+                                            "/problems/qp/hfvc/" + name + ".yaml");
+    const QpData& a = *c.force_qp;
+    const QuadraticProgram& b = stored.qp;
+    ASSERT_EQ(a.q.size(), b.num_variables());
+    ASSERT_EQ(a.A.rows(), b.num_constraints());
+    ASSERT_EQ(a.cones.size(), b.cones().size());
+    // The QP depends on v_o through slip directions and the acceleration cone: 1e-6-level
+    // solver differences show up at that level.
+    EXPECT_LT((a.P - b.P()).lpNorm<Eigen::Infinity>(), 1e-5);
+    EXPECT_LT((a.q - b.q()).lpNorm<Eigen::Infinity>(), 1e-5);
+    EXPECT_LT((a.A - b.A()).lpNorm<Eigen::Infinity>(), 1e-5);
+    EXPECT_EQ(stored.reference_objective.has_value(), c.ok());
+    if (c.ok()) {
+      EXPECT_NEAR(*stored.reference_objective, c.diagnostics.force_objective,
+                  1e-6 * (1 + std::abs(c.diagnostics.force_objective)));
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 12);
 }
 
 }  // namespace
