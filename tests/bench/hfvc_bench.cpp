@@ -7,7 +7,8 @@
 //                            direction + force QP, cold (no warm start): a first control step;
 //   step/<problem>/<solver>  HfvcSynthesizer::synthesize() on a fixed mode with the previous
 //                            step's solution as warm start: the 1 kHz control-loop cost.
-// Counters: ok (1 when the command is ok), and the mean time of each stage in µs.
+// Counters: ok (1 when the command is ok), and the mean time of each stage in µs. Problems
+// with second-order cones run again as <name>_pyramid with 8-sided friction pyramids.
 // Google Benchmark reports means; `--benchmark_repetitions=K --benchmark_report_aggregates_only`
 // gives medians. docs/hfvc.md has the table and the command that made it.
 #include <benchmark/benchmark.h>
@@ -31,7 +32,18 @@ std::vector<HfvcProblemFile> canonical_problems() {
     if (e.path().extension() == ".yaml") paths.push_back(e.path().string());
   std::sort(paths.begin(), paths.end());
   std::vector<HfvcProblemFile> out;
-  for (const std::string& p : paths) out.push_back(load_hfvc_problem(p));
+  for (const std::string& p : paths) {
+    out.push_back(load_hfvc_problem(p));
+    // A second-order-cone problem also runs with 8-sided pyramids, so that the backends
+    // without cones (shelfplan-gi, cgal-exact, clp) are timed on every problem.
+    if (out.back().options.force.cone_model == ConeModel::kSecondOrder) {
+      HfvcProblemFile pyr = out.back();
+      pyr.problem.name += "_pyramid";
+      pyr.options.force.cone_model = ConeModel::kPyramid;
+      pyr.options.force.pyramid_sides = 8;
+      out.push_back(pyr);
+    }
+  }
   return out;
 }
 
