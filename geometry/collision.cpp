@@ -12,30 +12,30 @@
 
 namespace shelfplan {
 
-CollisionShape CollisionShape::box(std::string name, const Pose& pose,
+CollisionSolid CollisionSolid::box(std::string name, const Pose& pose,
                                    const Eigen::Vector3d& size) {
   return {std::move(name), ShapeKind::kBox, pose, size};
 }
-CollisionShape CollisionShape::cylinder(std::string name, const Pose& pose, double radius,
+CollisionSolid CollisionSolid::cylinder(std::string name, const Pose& pose, double radius,
                                         double height) {
   return {std::move(name), ShapeKind::kCylinder, pose, {2 * radius, 2 * radius, height}};
 }
-CollisionShape CollisionShape::capsule(std::string name, const Pose& pose, double radius,
+CollisionSolid CollisionSolid::capsule(std::string name, const Pose& pose, double radius,
                                        double segment_length) {
   return {std::move(name), ShapeKind::kCapsule, pose, {2 * radius, 2 * radius, segment_length}};
 }
 
-CollisionShape primitive_shape(const Primitive& p, const Pose& pose, std::string name) {
-  if (p.type == PrimitiveType::kCuboid) return CollisionShape::box(std::move(name), pose, p.size);
-  return CollisionShape::cylinder(std::move(name), pose, p.radius(), p.height());
+CollisionSolid primitive_shape(const Primitive& p, const Pose& pose, std::string name) {
+  if (p.type == PrimitiveType::kCuboid) return CollisionSolid::box(std::move(name), pose, p.size);
+  return CollisionSolid::cylinder(std::move(name), pose, p.radius(), p.height());
 }
 
-std::vector<CollisionShape> shelf_shapes(const Shelf& shelf) {
-  std::vector<CollisionShape> out;
+std::vector<CollisionSolid> shelf_shapes(const Shelf& shelf) {
+  std::vector<CollisionSolid> out;
   for (const ShelfSlab& s : shelf.slabs()) {
     Pose pose = Pose::Identity();
     pose.translation() = s.center;
-    out.push_back(CollisionShape::box(s.name, pose, s.size));
+    out.push_back(CollisionSolid::box(s.name, pose, s.size));
   }
   return out;
 }
@@ -51,20 +51,20 @@ Eigen::Vector3d GripperModel::palm_center() const {
   return {0, 0, 0.5 * (finger_base_z() - flange_to_tcp)};
 }
 
-std::vector<CollisionShape> GripperModel::shapes(const Pose& tcp) const {
+std::vector<CollisionSolid> GripperModel::shapes(const Pose& tcp) const {
   auto at = [&](const Eigen::Vector3d& c) {
     Pose p = tcp;
     p.translation() = tcp * c;
     return p;
   };
-  return {CollisionShape::box("palm", at(palm_center()), palm_size()),
-          CollisionShape::box("finger_left", at(finger_center(+1)), finger_size),
-          CollisionShape::box("finger_right", at(finger_center(-1)), finger_size)};
+  return {CollisionSolid::box("palm", at(palm_center()), palm_size()),
+          CollisionSolid::box("finger_left", at(finger_center(+1)), finger_size),
+          CollisionSolid::box("finger_right", at(finger_center(-1)), finger_size)};
 }
 
 namespace {
 
-std::shared_ptr<fcl::CollisionGeometryd> make_geometry(const CollisionShape& s) {
+std::shared_ptr<fcl::CollisionGeometryd> make_geometry(const CollisionSolid& s) {
   switch (s.kind) {
     case ShapeKind::kBox:
       return std::make_shared<fcl::Boxd>(s.size.x(), s.size.y(), s.size.z());
@@ -77,11 +77,11 @@ std::shared_ptr<fcl::CollisionGeometryd> make_geometry(const CollisionShape& s) 
 }
 
 struct FclObject {
-  const CollisionShape* shape;
+  const CollisionSolid* shape;
   std::unique_ptr<fcl::CollisionObjectd> object;
 };
 
-std::vector<FclObject> make_objects(const std::vector<CollisionShape>& shapes) {
+std::vector<FclObject> make_objects(const std::vector<CollisionSolid>& shapes) {
   std::vector<FclObject> out;
   out.reserve(shapes.size());
   for (const auto& s : shapes) {
@@ -97,8 +97,8 @@ std::vector<FclObject> make_objects(const std::vector<CollisionShape>& shapes) {
 
 }  // namespace
 
-CollisionResult check_collision(const std::vector<CollisionShape>& a,
-                                const std::vector<CollisionShape>& b,
+CollisionResult check_collision(const std::vector<CollisionSolid>& a,
+                                const std::vector<CollisionSolid>& b,
                                 const CollisionRequest& request) {
   CollisionResult result;
   const auto oa = make_objects(a), ob = make_objects(b);

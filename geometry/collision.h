@@ -15,8 +15,9 @@ namespace shelfplan {
 
 enum class ShapeKind { kBox, kCylinder, kCapsule };
 
-// One solid, world frame. Cylinder and capsule axes are the local z axis.
-struct CollisionShape {
+// One solid, world frame. Cylinder and capsule axes are the local z axis. (Not named
+// CollisionShape: sim/robot_model.h has a link-frame shape of that name.)
+struct CollisionSolid {
   std::string name;
   ShapeKind kind = ShapeKind::kBox;
   Pose pose = Pose::Identity();  // centre of the shape
@@ -24,16 +25,16 @@ struct CollisionShape {
   // segment between the two hemisphere centres).
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
 
-  static CollisionShape box(std::string name, const Pose& pose, const Eigen::Vector3d& size);
-  static CollisionShape cylinder(std::string name, const Pose& pose, double radius, double height);
-  static CollisionShape capsule(std::string name, const Pose& pose, double radius,
+  static CollisionSolid box(std::string name, const Pose& pose, const Eigen::Vector3d& size);
+  static CollisionSolid cylinder(std::string name, const Pose& pose, double radius, double height);
+  static CollisionSolid capsule(std::string name, const Pose& pose, double radius,
                                 double segment_length);
 };
 
-CollisionShape primitive_shape(const Primitive& primitive, const Pose& pose,
+CollisionSolid primitive_shape(const Primitive& primitive, const Pose& pose,
                                std::string name = "object");
 // The shelf's floor and wall slabs as boxes named "floor", "back", ...
-std::vector<CollisionShape> shelf_shapes(const Shelf& shelf);
+std::vector<CollisionSolid> shelf_shapes(const Shelf& shelf);
 
 // A parallel gripper (Franka Hand dimensions by default): a palm box and two finger boxes.
 // TCP frame: origin midway between the finger pads, z = approach direction (from the palm
@@ -50,7 +51,7 @@ struct GripperModel {
 
   double finger_base_z() const { return tip_beyond_tcp - finger_size.z(); }
   // Palm and fingers at the given TCP pose, named "palm", "finger_left" (+y), "finger_right".
-  std::vector<CollisionShape> shapes(const Pose& tcp) const;
+  std::vector<CollisionSolid> shapes(const Pose& tcp) const;
   // Centre of each finger box in the TCP frame (side +1 = left/+y, -1 = right/-y).
   Eigen::Vector3d finger_center(int side) const;
   Eigen::Vector3d palm_center() const;
@@ -81,8 +82,8 @@ struct CollisionResult {
 };
 
 // Every shape of `a` against every shape of `b`.
-CollisionResult check_collision(const std::vector<CollisionShape>& a,
-                                const std::vector<CollisionShape>& b,
+CollisionResult check_collision(const std::vector<CollisionSolid>& a,
+                                const std::vector<CollisionSolid>& b,
                                 const CollisionRequest& request = {});
 
 CollisionResult check_object_shelf(const Shelf& shelf, const Primitive& primitive, const Pose& pose,

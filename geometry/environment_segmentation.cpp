@@ -116,90 +116,142 @@ EnvironmentEstimate segment_environment(const LabelledCloud& cloud, const Enviro
 
   const int bins = std::max(1, static_cast<int>(std::ceil(o.band / o.bin)));
   std::vector<FaceCandidate> faces;
-  for (int axis = 0; axis < 3; ++axis) {
-    for (int side = -1; side <= 1; side += 2) {
-      const Eigen::Vector3d inward = -side * A.col(axis);  // into the box
-      // Name the face by the world direction its inward normal is closest to.
-      struct Named {
-        const char* name;
-        Eigen::Vector3d inward;
-      };
-      const Named names[] = {{"floor", up},   {"top", -up},    {"back", -into},
-                             {"left", -left}, {"right", left}, {"front", into}};
-      const Named* best = &names[0];
-      for (const auto& nm : names)
-        if (nm.inward.dot(inward) > best->inward.dot(inward)) best = &nm;
-      if (best->inward.dot(inward) < std::cos(30.0 * M_PI / 180)) continue;  // tilted: no name
-      if (std::string(best->name) == "front") continue;  // the shelf is open at the front
-      // Band points seen from the inner side of the face (ray against the inward normal):
-      // the object's own faces that touch the box face look outwards and are skipped.
-      std::vector<size_t> band;  // indices into the sample
-      std::vector<int> hist(bins, 0);
-      for (size_t k = 0; k < sample.size(); ++k) {
-        const double depth = side > 0 ? h[axis] - q[k][axis] : q[k][axis] + h[axis];
-        if (depth < 0 || depth >= o.band) continue;
-        if (ray[k].dot(inward) >= 0) continue;
-        band.push_back(k);
-        ++hist[std::min(bins - 1, static_cast<int>(depth / o.bin))];
-      }
-      if (band.empty()) continue;
-      // The shelf surface is the densest 3-bin window.
-      int peak = 0, peak_count = -1;
-      for (int b = 0; b < bins; ++b) {
-        int s = hist[b] + (b > 0 ? hist[b - 1] : 0) + (b + 1 < bins ? hist[b + 1] : 0);
-        if (s > peak_count) peak = b, peak_count = s;
-      }
-      const double d0 = (peak + 0.5) * o.bin;
-      std::vector<Eigen::Vector3d> pts;
-      for (size_t k : band) {
-        const double depth = side > 0 ? h[axis] - q[k][axis] : q[k][axis] + h[axis];
-        if (std::abs(depth - d0) < 1.5 * o.bin + o.inlier_distance)
-          pts.push_back(cloud.points[sample[k]]);
-      }
-      Eigen::Vector3d normal;
-      double offset = 0;
-      if (!fit_plane(pts, inward, &normal, &offset)) continue;
-      // Refit on the inliers of the first fit.
-      for (int iter = 0; iter < 2; ++iter) {
-        std::vector<Eigen::Vector3d> in;
-        for (size_t k : band) {
-          const Eigen::Vector3d& p = cloud.points[sample[k]];
-          if (std::abs(normal.dot(p) - offset) < o.inlier_distance) in.push_back(p);
+  // Pass 0 measures the depth noise on the floor (the largest, cleanest surface); pass 1
+  // finds every plane with an inlier distance of max(inlier_distance, inlier_sigmas * sigma).
+  double floor_sigma = 0, floor_offset = 0;
+  Eigen::Vector3d floor_normal = up;
+  double inlier_distance = o.inlier_distance;
+  for (int pass = 0; pass < 2; ++pass)
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int side = -1; side <= 1; side += 2) {
+        const Eigen::Vector3d inward = -side * A.col(axis);  // into the box
+        // Name the face by the world direction its inward normal is closest to.
+        struct Named {
+          const char* name;
+          Eigen::Vector3d inward;
+        };
+        const Named names[] = {{"floor", up},   {"top", -up},    {"back", -into},
+                               {"left", -left}, {"right", left}, {"front", into}};
+        const Named* best = &names[0];
+        for (const auto& nm : names)
+          if (nm.inward.dot(inward) > best->inward.dot(inward)) best = &nm;
+        if (best->inward.dot(inward) < std::cos(30.0 * M_PI / 180)) continue;  // tilted: no name
+        if (std::string(best->name) == "front") continue;  // the shelf is open at the front
+        if (pass == 0 && std::string(best->name) != "floor") continue;
+        // Band points seen from the inner side of the face (ray against the inward normal):
+        // the object's own faces that touch the box face look outwards and are skipped.
+        std::vector<size_t> band;  // indices into the sample
+        std::vector<int> hist(bins, 0);
+        for (size_t k = 0; k < sample.size(); ++k) {
+          const double depth = side > 0 ? h[axis] - q[k][axis] : q[k][axis] + h[axis];
+          if (depth < 0 || depth >= o.band) continue;
+          if (ray[k].dot(inward) >= 0) continue;
+          band.push_back(k);
+          ++hist[std::min(bins - 1, static_cast<int>(depth / o.bin))];
         }
-        if (!fit_plane(in, inward, &normal, &offset)) break;
-        pts.swap(in);
+        if (band.empty()) continue;
+        // The shelf surface is the densest 3-bin window.
+        int peak = 0, peak_count = -1;
+        for (int b = 0; b < bins; ++b) {
+          int s = hist[b] + (b > 0 ? hist[b - 1] : 0) + (b + 1 < bins ? hist[b + 1] : 0);
+          if (s > peak_count) peak = b, peak_count = s;
+        }
+        const double d0 = (peak + 0.5) * o.bin;
+        std::vector<Eigen::Vector3d> pts;
+        for (size_t k : band) {
+          const double depth = side > 0 ? h[axis] - q[k][axis] : q[k][axis] + h[axis];
+          if (std::abs(depth - d0) < 1.5 * o.bin + o.inlier_distance)
+            pts.push_back(cloud.points[sample[k]]);
+        }
+        Eigen::Vector3d normal;
+        double offset = 0;
+        if (!fit_plane(pts, inward, &normal, &offset)) continue;
+        // Refit on the inliers of the first fit.
+        for (int iter = 0; iter < 2; ++iter) {
+          std::vector<Eigen::Vector3d> in;
+          for (size_t k : band) {
+            const Eigen::Vector3d& p = cloud.points[sample[k]];
+            if (std::abs(normal.dot(p) - offset) < inlier_distance) in.push_back(p);
+          }
+          if (!fit_plane(in, inward, &normal, &offset)) break;
+          pts.swap(in);
+        }
+        double sigma = 0;  // robust spread of the points near the plane
+        {
+          std::vector<double> near;
+          for (size_t k : band) {
+            const double d = std::abs(normal.dot(cloud.points[sample[k]]) - offset);
+            if (d < 2.5 * inlier_distance) near.push_back(d);
+          }
+          if (!near.empty()) {
+            std::nth_element(near.begin(), near.begin() + near.size() / 2, near.end());
+            sigma = 1.4826 * near[near.size() / 2];
+          }
+        }
+        if (pass == 0) {
+          floor_normal = normal;
+          floor_offset = offset;
+          floor_sigma = sigma;
+          inlier_distance = std::max(o.inlier_distance, o.inlier_sigmas * floor_sigma);
+          continue;
+        }
+        // A wall seen head-on spreads more along its normal than the obliquely seen floor: its
+        // own inlier distance follows its own spread (measured in the narrow window above).
+        const double plane_inlier = std::max(inlier_distance, o.inlier_sigmas * sigma);
+        if (plane_inlier > inlier_distance) {
+          std::vector<Eigen::Vector3d> in;
+          for (size_t k : band) {
+            const Eigen::Vector3d& p = cloud.points[sample[k]];
+            if (std::abs(normal.dot(p) - offset) < plane_inlier) in.push_back(p);
+          }
+          if (fit_plane(in, inward, &normal, &offset)) pts.swap(in);
+        }
+        // The surface must face into the box like the face does (a strip of the floor near a
+        // side face is not a wall).
+        if (normal.dot(inward) < std::cos(o.max_plane_tilt_deg * M_PI / 180)) continue;
+        // A wall bounds the floor: floor seen beyond it means this is an object's face (an
+        // object standing at the edge of a shelf without that wall).
+        if (std::string(best->name) != "floor") {
+          size_t beyond = 0, floor_points = 0;
+          for (size_t k = 0; k < sample.size(); ++k) {
+            const Eigen::Vector3d& p = cloud.points[sample[k]];
+            if (std::abs(floor_normal.dot(p) - floor_offset) >= inlier_distance) continue;
+            ++floor_points;
+            beyond += normal.dot(p) - offset < -plane_inlier;
+          }
+          if (beyond > std::max<size_t>(20, static_cast<size_t>(o.max_floor_beyond * floor_points)))
+            continue;
+        }
+        FaceCandidate f;
+        f.plane.plane = {best->name, normal, offset};
+        f.plane.label = label_of_shelf_part(best->name);
+        f.plane.inlier_distance = plane_inlier;
+        f.plane.noise_sigma = sigma;
+        f.plane.inliers = static_cast<int>(scale * pts.size());
+        double ss = 0;
+        for (const auto& p : pts) ss += std::pow(normal.dot(p) - offset, 2);
+        f.plane.rms = pts.empty() ? 0 : std::sqrt(ss / pts.size());
+        // Coverage of the face rectangle by inliers on a coarse grid.
+        const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+        const int nu = std::max(1, static_cast<int>(2 * h[u] / o.coverage_cell));
+        const int nv = std::max(1, static_cast<int>(2 * h[v] / o.coverage_cell));
+        std::vector<char> cells(static_cast<size_t>(nu) * nv, 0);
+        size_t occupied = 0;
+        for (const auto& p : pts) {
+          const Eigen::Vector3d b = A.transpose() * (p - c);
+          const int iu = std::clamp(static_cast<int>((b[u] + h[u]) / (2 * h[u]) * nu), 0, nu - 1);
+          const int iv = std::clamp(static_cast<int>((b[v] + h[v]) / (2 * h[v]) * nv), 0, nv - 1);
+          char& cell = cells[static_cast<size_t>(iu) * nv + iv];
+          occupied += !cell;
+          cell = 1;
+        }
+        f.plane.coverage = static_cast<double>(occupied) / cells.size();
+        f.found = f.plane.inliers >= o.min_plane_points &&
+                  pts.size() >= o.min_peak_fraction * static_cast<double>(band.size()) &&
+                  f.plane.coverage >= o.min_coverage;
+        if (f.found) faces.push_back(f);
       }
-      // The surface must face into the box like the face does (a strip of the floor near a
-      // side face is not a wall).
-      if (normal.dot(inward) < std::cos(o.max_plane_tilt_deg * M_PI / 180)) continue;
-      FaceCandidate f;
-      f.plane.plane = {best->name, normal, offset};
-      f.plane.label = label_of_shelf_part(best->name);
-      f.plane.inliers = static_cast<int>(scale * pts.size());
-      double ss = 0;
-      for (const auto& p : pts) ss += std::pow(normal.dot(p) - offset, 2);
-      f.plane.rms = pts.empty() ? 0 : std::sqrt(ss / pts.size());
-      // Coverage of the face rectangle by inliers on a coarse grid.
-      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-      const int nu = std::max(1, static_cast<int>(2 * h[u] / o.coverage_cell));
-      const int nv = std::max(1, static_cast<int>(2 * h[v] / o.coverage_cell));
-      std::vector<char> cells(static_cast<size_t>(nu) * nv, 0);
-      size_t occupied = 0;
-      for (const auto& p : pts) {
-        const Eigen::Vector3d b = A.transpose() * (p - c);
-        const int iu = std::clamp(static_cast<int>((b[u] + h[u]) / (2 * h[u]) * nu), 0, nu - 1);
-        const int iv = std::clamp(static_cast<int>((b[v] + h[v]) / (2 * h[v]) * nv), 0, nv - 1);
-        char& cell = cells[static_cast<size_t>(iu) * nv + iv];
-        occupied += !cell;
-        cell = 1;
-      }
-      f.plane.coverage = static_cast<double>(occupied) / cells.size();
-      f.found = f.plane.inliers >= o.min_plane_points &&
-                pts.size() >= o.min_peak_fraction * static_cast<double>(band.size()) &&
-                f.plane.coverage >= o.min_coverage;
-      if (f.found) faces.push_back(f);
     }
-  }
   // Floor first, then the walls, in a fixed order.
   const char* order[] = {"floor", "back", "left", "right", "top"};
   for (const char* name : order)
@@ -212,13 +264,14 @@ EnvironmentEstimate segment_environment(const LabelledCloud& cloud, const Enviro
     est.status = EnvironmentStatus::kNoFloor;
     est.message = "no floor plane found in the scene";
   }
+  est.noise_sigma = floor_sigma;
   // Labels: near a plane -> that plane; behind any plane (outside the free space) -> clutter.
   for (size_t i = 0; i < n; ++i) {
-    double nearest = o.inlier_distance;
+    double nearest = 1e300;
     for (const auto& p : est.planes) {
-      const double d = p.plane.signed_distance(cloud.points[i]);
-      if (std::abs(d) < nearest) {
-        nearest = std::abs(d);
+      const double d = std::abs(p.plane.signed_distance(cloud.points[i]));
+      if (d < p.inlier_distance && d < nearest) {
+        nearest = d;
         est.labels[i] = p.label;
       }
     }

@@ -16,12 +16,14 @@ namespace shelfplan {
 struct EnvironmentOptions {
   double band = 0.05;                // m, depth inside each box face searched for a shelf surface
   double bin = 0.002;                // m, histogram bin of that search
-  double inlier_distance = 0.004;    // m, plane inliers and environment labels (~3-4 sigma)
+  double inlier_distance = 0.004;    // m, least distance for plane inliers and environment labels
+  double inlier_sigmas = 3.5;        // ... or this many noise sigmas measured on the floor
   int min_plane_points = 150;        // fewer inliers: no plane on this face
   double min_peak_fraction = 0.3;    // share of the face's band points on the plane
   double min_coverage = 0.2;         // share of the face's 2 cm cells with inliers
   double coverage_cell = 0.02;       // m
   double max_plane_tilt_deg = 20;    // between a plane's normal and its box face's
+  double max_floor_beyond = 0.01;    // share of floor points behind a wall that rejects it
   double max_box_tilt_deg = 5;       // CGAL's box needs an axis this close to gravity
   size_t obb_max_points = 1000;      // subsample for CGAL's optimisation
   size_t search_max_points = 30000;  // subsample for the plane search (all points get labels)
@@ -31,8 +33,10 @@ struct EnvironmentPlane {
   Plane plane;  // normal into the free space, plane.name = "floor", "back", ...
   SegmentLabel label = SegmentLabel::kNone;
   int inliers = 0;
-  double coverage = 0;  // share of the box face covered by inliers
-  double rms = 0;       // m, inlier distance to the plane
+  double coverage = 0;         // share of the box face covered by inliers
+  double rms = 0;              // m, inlier distance to the plane
+  double noise_sigma = 0;      // m, robust spread of the points about the plane
+  double inlier_distance = 0;  // m, used for this plane's inliers and labels
 };
 
 enum class EnvironmentStatus { kOk, kTooFewPoints, kNoFloor };
@@ -41,8 +45,10 @@ const char* to_string(EnvironmentStatus s);
 struct EnvironmentEstimate {
   EnvironmentStatus status = EnvironmentStatus::kOk;
   std::string message;
-  OrientedBox scene_box;          // CGAL box of the whole scene
-  bool upright_fallback = false;  // the box was re-fitted upright (no CGAL axis near gravity)
+  OrientedBox scene_box;  // CGAL box of the whole scene
+  bool upright_fallback = false;
+  double noise_sigma = 0;  // m, spread of the floor points about the floor plane  // the box was
+                           // re-fitted upright (no CGAL axis near gravity)
   std::vector<EnvironmentPlane> planes;  // floor first when found
   // Per input point: a shelf label, kClutter (outside the free space bounded by the planes:
   // slab edges, outer faces) or kNone (inside: object candidate).

@@ -179,8 +179,12 @@ PerceptionResult perceive(const LabelledCloud& cloud, const PerceptionOptions& o
   views = stride_subsample(views, o.max_normal_points);
   const std::vector<Eigen::Vector3d> normals = estimate_normals(pts, views, o.normal_neighbours);
   const std::vector<Plane> planes = environment_planes(r);
-  if (o.allow_cuboid) r.cuboid = fit_cuboid(pts, normals, planes, o.fit);
-  if (o.allow_cylinder) r.cylinder = fit_cylinder(pts, normals, planes, o.fit);
+  // The robust scale follows the noise measured on the shelf planes.
+  FitOptions fo = o.fit;
+  fo.robust_scale = std::max(fo.robust_scale, 1.5 * env.noise_sigma);
+  r.noise_sigma = env.noise_sigma;
+  if (o.allow_cuboid) r.cuboid = fit_cuboid(pts, normals, planes, fo);
+  if (o.allow_cylinder) r.cylinder = fit_cylinder(pts, normals, planes, fo);
   const bool use_cylinder =
       r.cylinder.valid &&
       (!r.cuboid.valid || r.cylinder.trimmed_rms < o.cylinder_preference * r.cuboid.trimmed_rms);

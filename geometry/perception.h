@@ -50,6 +50,7 @@ struct PerceptionResult {
   OrientedBox scene_box;
   std::vector<SegmentLabel> labels;  // per input point: shelf part, object, clutter
   int object_points = 0;             // after clustering, before voxel averaging
+  double noise_sigma = 0;            // m, depth noise measured on the shelf planes
   double segment_time_s = 0, fit_time_s = 0, total_time_s = 0;
 };
 

@@ -9,7 +9,7 @@ namespace shelfplan {
 
 Observation observe_scene(const Shelf& shelf, const Primitive& primitive, const Pose& pose,
                           const DepthNoise& noise, uint64_t seed, std::vector<Camera> cameras,
-                          const std::vector<CollisionShape>& robot_shapes) {
+                          const std::vector<CollisionSolid>& robot_shapes) {
   const auto t0 = std::chrono::steady_clock::now();
   if (cameras.empty()) cameras = default_cameras(shelf);
   Observation obs;

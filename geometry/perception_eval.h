@@ -21,7 +21,7 @@ struct Observation {
 // empty) with `noise`, seeded, and fuses the views.
 Observation observe_scene(const Shelf& shelf, const Primitive& primitive, const Pose& pose,
                           const DepthNoise& noise, uint64_t seed, std::vector<Camera> cameras = {},
-                          const std::vector<CollisionShape>& robot_shapes = {});
+                          const std::vector<CollisionSolid>& robot_shapes = {});
 
 struct PerceptionErrors {
   bool type_correct = false;

@@ -148,7 +148,7 @@ void RaycastScene::add_capsule(const Pose& pose, double radius, double segment_l
                                SegmentLabel label) {
   impl_->add(capsule_mesh(pose, radius, segment_length, impl_->options.capsule_segments), label);
 }
-void RaycastScene::add_shape(const CollisionShape& s, SegmentLabel label) {
+void RaycastScene::add_shape(const CollisionSolid& s, SegmentLabel label) {
   switch (s.kind) {
     case ShapeKind::kBox:
       add_box(s.pose, s.size, label);
@@ -247,7 +247,7 @@ void RaycastScene::cast_bundle(const Eigen::Vector3d& o, const std::vector<Eigen
 }
 
 RaycastScene make_shelf_scene(const Shelf& shelf, const Primitive* object, const Pose* object_pose,
-                              const std::vector<CollisionShape>& robot_shapes,
+                              const std::vector<CollisionSolid>& robot_shapes,
                               const RaycastOptions& options) {
   RaycastScene scene(options);
   for (const ShelfSlab& s : shelf.slabs()) {

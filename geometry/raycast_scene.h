@@ -38,7 +38,7 @@ class RaycastScene {
   void add_box(const Pose& pose, const Eigen::Vector3d& size, SegmentLabel label);
   void add_cylinder(const Pose& pose, double radius, double height, SegmentLabel label);
   void add_capsule(const Pose& pose, double radius, double segment_length, SegmentLabel label);
-  void add_shape(const CollisionShape& shape, SegmentLabel label);
+  void add_shape(const CollisionSolid& shape, SegmentLabel label);
   // Builds the acceleration structure; call after the last add_* and before casting.
   void commit();
 
@@ -58,7 +58,7 @@ class RaycastScene {
 // The shelf's slabs, the object (optional: pass nullptr) and extra shapes (robot links) as
 // a committed scene.
 RaycastScene make_shelf_scene(const Shelf& shelf, const Primitive* object, const Pose* object_pose,
-                              const std::vector<CollisionShape>& robot_shapes = {},
+                              const std::vector<CollisionSolid>& robot_shapes = {},
                               const RaycastOptions& options = {});
 
 }  // namespace shelfplan
