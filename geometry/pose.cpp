@@ -12,20 +12,26 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& w) {
 }
 
 namespace {
-// Left Jacobian of SO(3), V in exp([v; w]) = [R, V v]. Series near zero avoids 0/0.
+// Below this angle the closed forms lose digits to cancellation (1 - cos t, t - sin t); the
+// series truncated after t^4 are then exact to double precision.
+constexpr double kSeriesAngle = 1e-2;
+
+// Left Jacobian of SO(3), V in exp([v; w]) = [R, V v]: I + a W + b W^2.
 Eigen::Matrix3d so3_left_jacobian(const Eigen::Vector3d& w) {
-  const double t = w.norm();
+  const double t = w.norm(), t2 = t * t;
   const Eigen::Matrix3d W = skew(w);
-  if (t < 1e-6) return Eigen::Matrix3d::Identity() + 0.5 * W + W * W / 6.0;
-  return Eigen::Matrix3d::Identity() + (1 - std::cos(t)) / (t * t) * W +
-         (t - std::sin(t)) / (t * t * t) * W * W;
+  const double a = t < kSeriesAngle ? 0.5 - t2 / 24 + t2 * t2 / 720 : (1 - std::cos(t)) / t2;
+  const double b =
+      t < kSeriesAngle ? 1.0 / 6 - t2 / 120 + t2 * t2 / 5040 : (t - std::sin(t)) / (t2 * t);
+  return Eigen::Matrix3d::Identity() + a * W + b * W * W;
 }
 
+// Its inverse: I - W/2 + c W^2 with c = (1 - (t/2) cot(t/2)) / t^2.
 Eigen::Matrix3d so3_left_jacobian_inverse(const Eigen::Vector3d& w) {
-  const double t = w.norm();
+  const double t = w.norm(), t2 = t * t;
   const Eigen::Matrix3d W = skew(w);
-  if (t < 1e-6) return Eigen::Matrix3d::Identity() - 0.5 * W + W * W / 12.0;
-  const double c = (1.0 / (t * t)) * (1 - t * std::sin(t) / (2 * (1 - std::cos(t))));
+  const double c = t < kSeriesAngle ? 1.0 / 12 + t2 / 720 + t2 * t2 / 30240
+                                    : (1 - 0.5 * t / std::tan(0.5 * t)) / t2;
   return Eigen::Matrix3d::Identity() - 0.5 * W + c * W * W;
 }
 }  // namespace

@@ -29,6 +29,18 @@ TEST(Se3, SmallAnglesAreAccurate) {
   EXPECT_LT((se3_log(se3_exp(xi)) - xi).norm(), 1e-12);
 }
 
+// Angles where the closed forms cancel: 1e-7 .. 1e-1 rad, relative error stays at rounding.
+TEST(Se3, LogIsAccurateAcrossSmallAngles) {
+  for (double angle = 1e-7; angle < 0.2; angle *= 3.7) {
+    Vector6d xi;
+    xi << 0.3, -0.2, 0.1, 0, 0, 0;
+    xi.tail<3>() = angle * Eigen::Vector3d(1, 2, -2).normalized();
+    const Vector6d back = se3_log(se3_exp(xi));
+    EXPECT_LT((back.head<3>() - xi.head<3>()).norm() / xi.head<3>().norm(), 1e-12) << angle;
+    EXPECT_LT((back.tail<3>() - xi.tail<3>()).norm(), 1e-15 + 1e-12 * angle) << angle;
+  }
+}
+
 TEST(Se3, ExpOfPureTranslationMoves) {
   Vector6d xi = Vector6d::Zero();
   xi.head<3>() << 1, 2, 3;
