@@ -56,6 +56,7 @@ QpData normalised(QpData d) {
 
 std::string check_normalised(const QpData& d) {
   const Eigen::Index n = d.q.size();
+  if (n == 0) return "the problem has no variables (q is empty)";
   if (d.P.rows() != n || d.P.cols() != n)
     return "P is " + dims(d.P.rows(), d.P.cols()) + ", expected " + dims(n, n);
   if (d.A.cols() != n)

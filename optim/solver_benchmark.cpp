@@ -392,14 +392,14 @@ std::string report_to_markdown(const BenchmarkReport& report) {
 std::string report_to_text(const BenchmarkReport& report) {
   std::ostringstream o;
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%-12s %-14s %-16s %11s %10s %10s %10s %11s\n", "problem",
-                "solver", "status", "objective", "rel.err", "primal", "dual", "time");
+  std::snprintf(buf, sizeof buf, "%-12s %-14s %-16s %11s %10s %10s %10s %10s %11s\n", "problem",
+                "solver", "status", "objective", "rel.err", "primal", "dual", "gap", "time");
   o << buf;
   for (const BenchmarkRecord& r : report.records) {
-    std::snprintf(buf, sizeof buf, "%-12s %-14s %-16s %11.4g %10.1e %10.1e %10.1e %11s%s\n",
+    std::snprintf(buf, sizeof buf, "%-12s %-14s %-16s %11.4g %10.1e %10.1e %10.1e %10.1e %11s%s\n",
                   r.problem.c_str(), r.solver.c_str(), to_string(r.status), r.objective,
                   r.relative_error ? *r.relative_error : NAN, r.residuals.primal, r.residuals.dual,
-                  format_time(r.median_time_s).c_str(), r.success ? "" : "  x");
+                  r.residuals.gap, format_time(r.median_time_s).c_str(), r.success ? "" : "  x");
     o << buf;
   }
   o << "\n";

@@ -33,8 +33,11 @@ std::vector<std::string> solver_names() {
 }
 
 const Solver* choose_solver(const QuadraticProgram& qp) {
-  // Most robust first; a backend that declines the problem (unsupported_reason) is skipped.
-  static const char* const kPreference[] = {"shelfplan-gi", "clp", "ipopt", "nlopt-slsqp"};
+  // Measured (docs/solver-benchmark.md): shelfplan-gi is the fastest and exact to rounding on
+  // strictly convex linearly constrained QPs (it declines anything else), Ipopt takes every
+  // convex QP including cones, CLP's barrier is faster than Ipopt on LP-like problems but less
+  // reliable. A backend that declines the problem (unsupported_reason) is skipped.
+  static const char* const kPreference[] = {"shelfplan-gi", "ipopt", "clp", "nlopt-slsqp"};
   for (const char* name : kPreference) {
     const Solver* s = find_solver(name);
     if (s && s->available() && s->unsupported_reason(qp).empty()) return s;

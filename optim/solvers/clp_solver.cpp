@@ -65,12 +65,13 @@ class ClpSolver : public Solver {
     model.setDualTolerance(std::max(1e-10, options.tolerance));
     model.setMaximumIterations(options.max_iterations);
     if (std::isfinite(options.time_limit_s)) model.setMaximumSeconds(options.time_limit_s);
-    // CLP's quadratic primal simplex stops at clearly suboptimal points on several
-    // Maros–Meszaros problems (QAFIRO, DUALC1); its barrier (ClpInterior with quadratic
-    // objective, no crossover) is the default. backend option algorithm=primal|barrier|
-    // barrier-crossover chooses.
+    // Default: CLP's quadratic primal simplex, the method that passes the conformance suite.
+    // Its barrier (algorithm=barrier, no crossover) is more accurate on many Maros–Meszaros
+    // problems but reports an infeasible QP as solved and aborts the process on an unbounded
+    // one (an assertion in ClpPredictorCorrector::setupForSolve in Debian's CLP 1.17.6), so it
+    // is opt-in only.
     const auto algo = options.backend.find("algorithm");
-    const std::string method = algo == options.backend.end() ? "barrier" : algo->second;
+    const std::string method = algo == options.backend.end() ? "primal" : algo->second;
     if (method == "primal") {
       model.primal();
     } else if (method == "barrier" || method == "barrier-crossover") {

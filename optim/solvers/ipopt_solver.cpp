@@ -303,9 +303,16 @@ class IpoptSolver : public Solver {
     o.SetNumericValue("constr_viol_tol", options.tolerance);
     o.SetNumericValue("dual_inf_tol", options.tolerance);
     o.SetNumericValue("compl_inf_tol", options.tolerance);
-    // Ipopt relaxes bounds by 1e-8 relative by default, which alone would exceed tight
-    // tolerances on the primal residual.
-    o.SetNumericValue("bound_relax_factor", std::min(1e-8, 0.1 * options.tolerance));
+    // Ipopt relaxes every bound by 1e-8·max(1, |bound|) by default: on Maros–Meszaros bounds
+    // of 1e6 that alone is a primal residual of 1e-2, and the multipliers then satisfy
+    // complementarity only for the relaxed bounds. The QP is solved with its own bounds.
+    o.SetNumericValue("bound_relax_factor", 0.0);
+    // Ipopt's "acceptable" exit (15 iterations below acceptable_* tolerances) defaults to a dual
+    // infeasibility of 1e10; keep it within 100 × the requested tolerance.
+    o.SetNumericValue("acceptable_tol", 100 * options.tolerance);
+    o.SetNumericValue("acceptable_dual_inf_tol", 100 * options.tolerance);
+    o.SetNumericValue("acceptable_constr_viol_tol", 100 * options.tolerance);
+    o.SetNumericValue("acceptable_compl_inf_tol", 100 * options.tolerance);
     o.SetIntegerValue("max_iter", options.max_iterations);
     o.SetNumericValue("max_cpu_time", std::isfinite(options.time_limit_s)
                                           ? std::max(1e-3, options.time_limit_s)

@@ -1,0 +1,88 @@
+// Per-solve time of every backend on QPs of HFVC size (6–60 variables), the speed target
+// (the fastest backend ≤ 50 µs median per solve; Ipopt's overhead beside it).
+//
+//   build/bench/solvers_bench --benchmark_filter=n:30
+//
+// The QPs are generated with a fixed seed to look like HFVC force QPs: a strictly convex
+// objective (a tracking term plus a small regulariser), ~n/4 equality rows (balance equations),
+// ~n/2 inequality rows (friction pyramid faces, with slack at a known feasible point) and
+// bounds (non-negative normal forces) on a third of the variables; some rows are active at the
+// optimum. Each benchmark checks that the solve succeeds, so a failing backend shows as an
+// error row rather than a fast time.
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "optim/solver_registry.h"
+
+namespace shelfplan {
+namespace {
+
+QuadraticProgram hfvc_like_qp(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  auto randn = [&](int r, int c) {
+    Eigen::MatrixXd m(r, c);
+    for (int i = 0; i < r; ++i)
+      for (int j = 0; j < c; ++j) m(i, j) = g(rng);
+    return m;
+  };
+  QpData d;
+  d.name = "hfvc_like_" + std::to_string(n);
+  const Eigen::MatrixXd M = randn(n, n);
+  d.P = 1e-3 * Eigen::MatrixXd::Identity(n, n) + M.transpose() * M / n;
+  const Eigen::VectorXd target = randn(n, 1);
+  d.q = -d.P * target;  // pulls towards an infeasible target, so constraints become active
+  const int me = std::max(1, n / 4), mi = n / 2;
+  const Eigen::VectorXd x0 = randn(n, 1).cwiseAbs();  // a feasible point
+  d.A.resize(me + mi, n);
+  d.l.resize(me + mi);
+  d.u.resize(me + mi);
+  d.A.topRows(me) = randn(me, n);
+  d.l.head(me) = d.u.head(me) = d.A.topRows(me) * x0;
+  d.A.bottomRows(mi) = randn(mi, n);
+  for (int i = 0; i < mi; ++i) {
+    d.u(me + i) = d.A.row(me + i).dot(x0) + 0.1 * u01(rng);
+    d.l(me + i) = -kInf;
+  }
+  d.lb = Eigen::VectorXd::Constant(n, -kInf);
+  d.ub = Eigen::VectorXd::Constant(n, kInf);
+  for (int j = 0; j < n; j += 3) d.lb(j) = 0;
+  return QuadraticProgram(d);
+}
+
+void BM_Solve(benchmark::State& state, const Solver* solver, int n) {
+  const QuadraticProgram qp = hfvc_like_qp(n, 1234 + n);
+  SolverOptions options;
+  options.tolerance = 1e-8;
+  const SolverResult first = solver->solve(qp, options);
+  if (!first.ok()) {
+    state.SkipWithError((std::string(to_string(first.status)) + ": " + first.message).c_str());
+    return;
+  }
+  for (auto _ : state) {
+    SolverResult r = solver->solve(qp, options);
+    benchmark::DoNotOptimize(r.x.data());
+  }
+  state.counters["primal"] = first.residuals.primal;
+  state.counters["dual"] = first.residuals.dual;
+  state.counters["iters"] = first.iterations;
+}
+
+const bool kRegistered = [] {
+  for (const Solver* s : all_solvers())
+    for (int n : {6, 12, 30, 60})
+      benchmark::RegisterBenchmark(("solve/" + s->name() + "/n:" + std::to_string(n)).c_str(),
+                                   BM_Solve, s, n)
+          ->Unit(benchmark::kMicrosecond)
+          ->MinTime(0.2)
+          ->Repetitions(5)
+          ->ReportAggregatesOnly(true);
+  return true;
+}();
+
+}  // namespace
+}  // namespace shelfplan
+
+BENCHMARK_MAIN();
