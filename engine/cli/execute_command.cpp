@@ -5,6 +5,7 @@
 #include "engine/cli/command.h"
 #include "engine/cli/output.h"
 #include "engine/task_problem.h"
+#include "engine/task_world.h"
 #include "geometry/input_error.h"
 #include "sim/hfvc_skill.h"
 #include "sim/skill_parameters.h"
@@ -36,14 +37,7 @@ class ExecuteCommand : public Command {
       throw InputError("", 0, 0, "--skill",
                        "pick-place execution is not built yet; only hfvc runs");
     const TaskProblem task = load_task_problem(path_);
-    WorldSpec spec;
-    spec.shelf = task.shelf;
-    spec.object = task.object;
-    spec.object_pose = task.start;
-    spec.robot_base = Pose::Identity();
-    spec.robot_base.translation() = task.robot.base_position;
-    spec.robot_base.linear() =
-        Eigen::AngleAxisd(task.robot.base_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const WorldSpec spec = task_world_spec(task);
     const std::vector<HfvcParameter> params = load_hfvc_parameters(params_, task.start);
     if (index_ < 0 || index_ >= static_cast<int>(params.size()))
       throw InputError(
