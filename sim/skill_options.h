@@ -61,10 +61,11 @@ struct SkillOptions {
   JointControllerOptions joint;
   IkOptions ik;
   HfvcOptions hfvc = fast_hfvc_options();
-  // nlopt-slsqp: ~0.5 ms per synthesis here against ~18 ms with Ipopt (docs/sim.md).
+  // shelfplan-gi with pyramid cones: ~45 µs per synthesis, nlopt-slsqp ~0.5 ms, Ipopt ~18 ms
+  // (docs/hfvc.md, docs/sim.md).
   static HfvcOptions fast_hfvc_options() {
     HfvcOptions h;
-    h.solver = "nlopt-slsqp";
+    h.solver = "shelfplan-gi";
     return h;
   }
   PreconditionThresholds thresholds;
