@@ -215,6 +215,42 @@ ceres::Solver::Options solver_options(int iterations) {
   return so;
 }
 
+// The Ceres problem both shapes share: robust point residuals, one penalty per support plane
+// (the shape may not cross it), a weak prior on the initial size, bounded sizes. `rot` is the
+// orientation block (quaternion or axis, with its manifold), `t` the centre, `dims` the sizes.
+template <typename PointsResidual, typename PlaneResidual, int kRot, int kDims>
+void solve_shape(const std::vector<Eigen::Vector3d>& pts, const std::vector<Plane>& planes,
+                 const FitOptions& o, int iterations, ceres::Manifold* manifold, double* rot,
+                 double* t, double* dims, PrimitiveFit* fit) {
+  const double lo = 0.5 * o.min_dimension, hi = 0.5 * o.max_dimension;
+  for (int i = 0; i < kDims; ++i) dims[i] = std::clamp(dims[i], lo, hi);
+  ceres::Problem problem;
+  problem.AddResidualBlock(
+      new ceres::AutoDiffCostFunction<PointsResidual, ceres::DYNAMIC, kRot, 3, kDims>(
+          new PointsResidual{&pts, o.robust_scale}, static_cast<int>(pts.size())),
+      nullptr, rot, t, dims);
+  const double w_plane = o.plane_weight * std::sqrt(static_cast<double>(pts.size()));
+  for (const auto& pl : planes)
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PlaneResidual, 1, kRot, 3, kDims>(
+                                 new PlaneResidual{pl.normal, pl.offset, w_plane}),
+                             nullptr, rot, t, dims);
+  SizePrior prior{kDims, {0, 0, 0}, o.size_prior_weight};
+  for (int i = 0; i < kDims; ++i) prior.target[i] = dims[i];
+  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SizePrior, kDims, kDims>(
+                               new SizePrior(prior)),
+                           nullptr, dims);
+  problem.SetManifold(rot, manifold);
+  for (int i = 0; i < kDims; ++i) {
+    problem.SetParameterLowerBound(dims, i, lo);
+    problem.SetParameterUpperBound(dims, i, hi);
+  }
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver_options(iterations), &problem, &summary);
+  fit->valid = summary.IsSolutionUsable();
+  if (!fit->valid) fit->message = "Ceres: " + summary.message;
+  fit->iterations = static_cast<int>(summary.iterations.size());
+}
+
 // Refines a cuboid from (R, centre, size).
 PrimitiveFit refine_cuboid(const std::vector<Eigen::Vector3d>& pts,
                            const std::vector<Plane>& planes, const Eigen::Matrix3d& R0,
@@ -223,33 +259,10 @@ PrimitiveFit refine_cuboid(const std::vector<Eigen::Vector3d>& pts,
   Eigen::Quaterniond q0(R0);
   double q[4] = {q0.x(), q0.y(), q0.z(), q0.w()};
   double t[3] = {c0.x(), c0.y(), c0.z()};
-  const double lo = 0.5 * o.min_dimension, hi = 0.5 * o.max_dimension;
-  double h[3];
-  for (int i = 0; i < 3; ++i) h[i] = std::clamp(0.5 * s0[i], lo, hi);
-  ceres::Problem problem;
-  problem.AddResidualBlock(
-      new ceres::AutoDiffCostFunction<CuboidPointsResidual, ceres::DYNAMIC, 4, 3, 3>(
-          new CuboidPointsResidual{&pts, o.robust_scale}, static_cast<int>(pts.size())),
-      nullptr, q, t, h);
-  const double w_plane = o.plane_weight * std::sqrt(static_cast<double>(pts.size()));
-  for (const auto& pl : planes)
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<CuboidPlaneResidual, 1, 4, 3, 3>(
-                                 new CuboidPlaneResidual{pl.normal, pl.offset, w_plane}),
-                             nullptr, q, t, h);
-  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SizePrior, 3, 3>(
-                               new SizePrior{3, {h[0], h[1], h[2]}, o.size_prior_weight}),
-                           nullptr, h);
-  problem.SetManifold(q, new ceres::EigenQuaternionManifold);
-  for (int i = 0; i < 3; ++i) {
-    problem.SetParameterLowerBound(h, i, lo);
-    problem.SetParameterUpperBound(h, i, hi);
-  }
-  ceres::Solver::Summary summary;
-  ceres::Solve(solver_options(iterations), &problem, &summary);
+  double h[3] = {0.5 * s0[0], 0.5 * s0[1], 0.5 * s0[2]};
   PrimitiveFit fit;
-  fit.valid = summary.IsSolutionUsable();
-  if (!fit.valid) fit.message = "Ceres: " + summary.message;
-  fit.iterations = static_cast<int>(summary.iterations.size());
+  solve_shape<CuboidPointsResidual, CuboidPlaneResidual, 4, 3>(
+      pts, planes, o, iterations, new ceres::EigenQuaternionManifold, q, t, h, &fit);
   fit.primitive = Primitive::cuboid(2 * h[0], 2 * h[1], 2 * h[2]);
   fit.pose = Pose::Identity();
   fit.pose.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix();
@@ -263,32 +276,10 @@ PrimitiveFit refine_cylinder(const std::vector<Eigen::Vector3d>& pts,
                              const FitOptions& o, int iterations) {
   double a[3] = {axis0.x(), axis0.y(), axis0.z()};
   double t[3] = {c0.x(), c0.y(), c0.z()};
-  const double lo = 0.5 * o.min_dimension, hi = 0.5 * o.max_dimension;
-  double dims[2] = {std::clamp(r0, lo, hi), std::clamp(0.5 * height0, lo, hi)};
-  ceres::Problem problem;
-  problem.AddResidualBlock(
-      new ceres::AutoDiffCostFunction<CylinderPointsResidual, ceres::DYNAMIC, 3, 3, 2>(
-          new CylinderPointsResidual{&pts, o.robust_scale}, static_cast<int>(pts.size())),
-      nullptr, a, t, dims);
-  const double w_plane = o.plane_weight * std::sqrt(static_cast<double>(pts.size()));
-  for (const auto& pl : planes)
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<CylinderPlaneResidual, 1, 3, 3, 2>(
-                                 new CylinderPlaneResidual{pl.normal, pl.offset, w_plane}),
-                             nullptr, a, t, dims);
-  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SizePrior, 2, 2>(
-                               new SizePrior{2, {dims[0], dims[1], 0}, o.size_prior_weight}),
-                           nullptr, dims);
-  problem.SetManifold(a, new ceres::SphereManifold<3>);
-  for (int i = 0; i < 2; ++i) {
-    problem.SetParameterLowerBound(dims, i, lo);
-    problem.SetParameterUpperBound(dims, i, hi);
-  }
-  ceres::Solver::Summary summary;
-  ceres::Solve(solver_options(iterations), &problem, &summary);
+  double dims[2] = {r0, 0.5 * height0};
   PrimitiveFit fit;
-  fit.valid = summary.IsSolutionUsable();
-  if (!fit.valid) fit.message = "Ceres: " + summary.message;
-  fit.iterations = static_cast<int>(summary.iterations.size());
+  solve_shape<CylinderPointsResidual, CylinderPlaneResidual, 3, 2>(
+      pts, planes, o, iterations, new ceres::SphereManifold<3>, a, t, dims, &fit);
   fit.primitive = Primitive::cylinder(dims[0], 2 * dims[1]);
   const Eigen::Vector3d axis = Eigen::Vector3d(a[0], a[1], a[2]).normalized();
   fit.pose = Pose::Identity();
