@@ -6,6 +6,7 @@
 #include "optim/solvers/cgal_exact_solver.h"
 #include "optim/solvers/clp_solver.h"
 #include "optim/solvers/goldfarb_idnani_solver.h"
+#include "optim/solvers/interior_point_solver.h"
 #include "optim/solvers/ipopt_solver.h"
 #include "optim/solvers/nlopt_slsqp_solver.h"
 
@@ -15,6 +16,7 @@ const std::vector<const Solver*>& all_solvers() {
   static const std::vector<const Solver*> solvers = {
       &ipopt_solver(), &nlopt_slsqp_solver(), &cgal_exact_solver(),
       &ceres_solver(), &clp_solver(),         &goldfarb_idnani_solver(),
+      &interior_point_solver(),
   };
   return solvers;
 }

@@ -1,0 +1,459 @@
+#include "optim/solvers/interior_point_solver.h"
+
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "optim/solvers/ipm_kkt.h"
+#include "optim/solvers/ruiz_scaling.h"
+
+namespace shelfplan {
+namespace {
+
+using SpMat = Eigen::SparseMatrix<double>;
+using Eigen::VectorXd;
+
+// One finite side of an inequality, written σ·v ≤ h with v a KKT row value (Ax)_r or x_j.
+struct Side {
+  int index;
+  bool bound;
+  double sigma;  // +1: upper side, −1: lower side
+  double h;      // σ · (the finite side)
+};
+
+// The scaled problem in the layout of the KKT system: rows of A with a finite side, then one
+// equality row e_jᵀx = lb_j per fixed variable (an interior point cannot sit strictly inside
+// lb = ub).
+struct IpmProblem {
+  ScaledQp s;
+  SpMat A;                  // KKT rows
+  std::vector<char> eq;     // per KKT row: equality
+  VectorXd b;               // right-hand side of equality rows
+  std::vector<int> origin;  // per KKT row: row of the QP (≥ 0) or −1 − j for a fixed x_j
+  std::vector<Side> sides;  // every finite side of an inequality row or bound
+};
+
+IpmProblem build_problem(const QuadraticProgram& qp) {
+  IpmProblem p;
+  p.s = ruiz_scale(qp);
+  const ScaledQp& s = p.s;
+  const int n = qp.num_variables(), m = static_cast<int>(s.rows.size());
+  std::vector<Eigen::Triplet<double>> t;
+  for (int j = 0; j < n; ++j)
+    for (SpMat::InnerIterator it(s.A, j); it; ++it)
+      t.emplace_back(static_cast<int>(it.row()), j, it.value());
+  std::vector<double> b;
+  for (int r = 0; r < m; ++r) {
+    p.origin.push_back(s.rows[r]);
+    const bool is_eq = s.l(r) == s.u(r);
+    p.eq.push_back(is_eq);
+    b.push_back(is_eq ? s.u(r) : 0);
+    if (is_eq) continue;
+    if (std::isfinite(s.u(r))) p.sides.push_back({r, false, 1, s.u(r)});
+    if (std::isfinite(s.l(r))) p.sides.push_back({r, false, -1, -s.l(r)});
+  }
+  int rows = m;
+  for (int j = 0; j < n; ++j) {
+    if (s.lb(j) == s.ub(j)) {
+      t.emplace_back(rows++, j, 1.0);
+      p.origin.push_back(-1 - j);
+      p.eq.push_back(1);
+      b.push_back(s.ub(j));
+      continue;
+    }
+    if (std::isfinite(s.ub(j))) p.sides.push_back({j, true, 1, s.ub(j)});
+    if (std::isfinite(s.lb(j))) p.sides.push_back({j, true, -1, -s.lb(j)});
+  }
+  p.A.resize(rows, n);
+  p.A.setFromTriplets(t.begin(), t.end());
+  p.b = Eigen::Map<VectorXd>(b.data(), rows);
+  return p;
+}
+
+double elapsed_s(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The iterate of the scaled problem and the proximal centres (ξ, λ, ν) of PIQP's method of
+// multipliers.
+struct Iterate {
+  VectorXd x, y;  // y: multipliers of the equality KKT rows (unused entries 0)
+  VectorXd s, z;  // per side: slack and multiplier
+};
+
+struct Direction {
+  VectorXd dx, dy, ds, dz;
+};
+
+class IpmRun {
+ public:
+  IpmRun(const QuadraticProgram& qp, const SolverOptions& options)
+      : qp_(qp), o_(options), p_(build_problem(qp)), kkt_(p_.s.P, p_.A) {
+    n_ = qp.num_variables();
+    mk_ = static_cast<int>(p_.A.rows());
+    ns_ = static_cast<int>(p_.sides.size());
+  }
+
+  SolverResult run() {
+    const auto start = std::chrono::steady_clock::now();
+    SolverResult result;
+    if (!initial_point()) return fail(result, "the initial KKT system could not be factorised");
+    const int max_iter = std::max(1, o_.max_iterations);
+    int infeasible_count = 0, unbounded_count = 0;
+    for (int iter = 0;; ++iter) {
+      result.iterations = iter;
+      unscale(result);
+      const QpResiduals res = compute_residuals(qp_, result.x, &result.y, &result.z);
+      const double mu = ns_ > 0 ? it_.s.dot(it_.z) / ns_ : 0;
+      if (o_.verbose)
+        std::fprintf(stderr,
+                     "ipm %3d  primal %.2e  dual %.2e  gap %.2e  mu %.2e  rho %.1e  delta %.1e\n",
+                     iter, res.primal, res.dual, res.gap, mu, rho_, delta_);
+      if (res.primal <= o_.tolerance && res.dual <= o_.tolerance && res.gap <= o_.tolerance) {
+        result.status = SolverStatus::kSolved;
+        result.message = "shelfplan-ipm: optimal (" + std::to_string(iter) + " iterations)";
+        return result;
+      }
+      if (iter >= max_iter) {
+        result.status = SolverStatus::kIterationLimit;
+        result.message = "shelfplan-ipm: iteration limit reached";
+        return result;
+      }
+      if (elapsed_s(start) > o_.time_limit_s) {
+        result.status = SolverStatus::kTimeLimit;
+        result.message = "shelfplan-ipm: time limit reached";
+        return result;
+      }
+
+      residuals();
+      if (!factorize()) return fail(result, "the KKT system could not be factorised");
+      // Predictor (affine scaling) step, then Mehrotra's corrector with centring σμ.
+      VectorXd rc = it_.s.cwiseProduct(it_.z);
+      Direction aff = direction(rc);
+      double alpha = step_length(aff);
+      double sigma = 0;
+      if (ns_ > 0) {
+        const double mu_aff =
+            (it_.s + alpha * aff.ds).dot(it_.z + alpha * aff.dz) / ns_;
+        sigma = std::clamp(std::pow(mu_aff / std::max(mu, 1e-300), 3), 0.0, 1.0);
+        rc += aff.ds.cwiseProduct(aff.dz) - VectorXd::Constant(ns_, sigma * mu);
+      }
+      const Direction d = ns_ > 0 ? direction(rc) : aff;
+      alpha = std::min(1.0, 0.995 * step_length(d));
+      if (!(alpha > 0) || !std::isfinite(alpha))
+        return fail(result, "the step length vanished");
+
+      if (primal_infeasibility_certificate(d)) {
+        if (++infeasible_count >= 3) {
+          result.status = SolverStatus::kInfeasible;
+          result.message =
+              "shelfplan-ipm: primal infeasible (the dual steps form a Farkas certificate: "
+              "Aᵀδy + δz ≈ 0 with a negative support value)";
+          return result;
+        }
+      } else {
+        infeasible_count = 0;
+      }
+      if (dual_infeasibility_certificate(d)) {
+        if (++unbounded_count >= 3) {
+          result.status = SolverStatus::kUnbounded;
+          result.message =
+              "shelfplan-ipm: unbounded (the primal steps form a recession direction δx: "
+              "Pδx ≈ 0, qᵀδx < 0, Aδx and δx within the recession cones of the constraints)";
+          return result;
+        }
+      } else {
+        unbounded_count = 0;
+      }
+
+      it_.x += alpha * d.dx;
+      it_.y += alpha * d.dy;
+      it_.s += alpha * d.ds;
+      it_.z += alpha * d.dz;
+      // Proximal centres follow the iterate; the regularisation shrinks with the progress.
+      xi_ = it_.x;
+      lambda_ = it_.y;
+      nu_ = it_.z;
+      rho_ = std::max(kRegMin, (1 - alpha) * rho_);
+      delta_ = std::max(kRegMin, (1 - alpha) * delta_);
+    }
+  }
+
+ private:
+  static constexpr double kRegMin = 1e-10;
+
+  SolverResult& fail(SolverResult& r, const std::string& why) {
+    r.status = SolverStatus::kNumericalError;
+    r.message = "shelfplan-ipm: " + why;
+    return r;
+  }
+
+  // Mehrotra's starting point: the least-squares solution of the KKT system with unit
+  // weights, then slacks and multipliers shifted into the interior.
+  bool initial_point() {
+    it_.s = VectorXd::Ones(ns_);
+    it_.z = VectorXd::Ones(ns_);
+    it_.x = VectorXd::Zero(n_);
+    it_.y = VectorXd::Zero(mk_);
+    w_ = VectorXd::Ones(ns_);
+    if (!factorize_with(w_)) return false;
+    VectorXd rhs(n_ + mk_);
+    rhs.head(n_) = -p_.s.q;
+    rhs.tail(mk_).setZero();
+    VectorXd W = VectorXd::Zero(mk_);
+    for (const Side& sd : p_.sides) {
+      if (sd.bound) {
+        rhs(sd.index) += sd.sigma * sd.h;
+      } else {
+        rhs(n_ + sd.index) += sd.sigma * sd.h;
+        W(sd.index) += 1;
+      }
+    }
+    for (int r = 0; r < mk_; ++r) rhs(n_ + r) = p_.eq[r] ? p_.b(r) : rhs(n_ + r) / W(r);
+    const VectorXd sol = kkt_.solve(rhs);
+    it_.x = sol.head(n_);
+    for (int r = 0; r < mk_; ++r) it_.y(r) = p_.eq[r] ? sol(n_ + r) : 0;
+    const VectorXd Ax = p_.A * it_.x;
+    for (int k = 0; k < ns_; ++k) {
+      const Side& sd = p_.sides[k];
+      it_.s(k) = sd.h - sd.sigma * (sd.bound ? it_.x(sd.index) : Ax(sd.index));
+      it_.z(k) = -it_.s(k);
+    }
+    if (ns_ > 0) {
+      const double ds = std::max(-1.5 * it_.s.minCoeff(), 0.0);
+      const double dz = std::max(-1.5 * it_.z.minCoeff(), 0.0);
+      VectorXd s = it_.s.array() + ds, z = it_.z.array() + dz;
+      const double prod = s.dot(z);
+      const double ds2 = 0.5 * prod / std::max(z.sum(), 1e-300);
+      const double dz2 = 0.5 * prod / std::max(s.sum(), 1e-300);
+      it_.s = (s.array() + ds2).max(1e-2);
+      it_.z = (z.array() + dz2).max(1e-2);
+    }
+    xi_ = it_.x;
+    lambda_ = it_.y;
+    nu_ = it_.z;
+    return true;
+  }
+
+  // Residuals of the proximal KKT conditions at the iterate (scaled problem).
+  void residuals() {
+    Ax_ = p_.A * it_.x;
+    VectorXd ycomb = it_.y, zb = VectorXd::Zero(n_);
+    for (int r = 0; r < mk_; ++r)
+      if (!p_.eq[r]) ycomb(r) = 0;
+    for (int k = 0; k < ns_; ++k) {
+      const Side& sd = p_.sides[k];
+      (sd.bound ? zb(sd.index) : ycomb(sd.index)) += sd.sigma * it_.z(k);
+    }
+    rd_ = p_.s.P * it_.x + p_.s.q + p_.A.transpose() * ycomb + zb + rho_ * (it_.x - xi_);
+    re_ = VectorXd::Zero(mk_);
+    for (int r = 0; r < mk_; ++r)
+      if (p_.eq[r]) re_(r) = Ax_(r) - p_.b(r) + delta_ * (lambda_(r) - it_.y(r));
+    rk_.resize(ns_);
+    for (int k = 0; k < ns_; ++k) {
+      const Side& sd = p_.sides[k];
+      const double v = sd.bound ? it_.x(sd.index) : Ax_(sd.index);
+      rk_(k) = sd.sigma * v - sd.h + it_.s(k) + delta_ * (nu_(k) - it_.z(k));
+    }
+  }
+
+  bool factorize_with(const VectorXd& w) {
+    VectorXd dx = VectorXd::Constant(n_, rho_), W = VectorXd::Zero(mk_), dy(mk_);
+    for (int k = 0; k < ns_; ++k) {
+      const Side& sd = p_.sides[k];
+      (sd.bound ? dx(sd.index) : W(sd.index)) += w(k);
+    }
+    for (int r = 0; r < mk_; ++r) dy(r) = p_.eq[r] ? delta_ : 1 / W(r);
+    W_ = W;
+    return kkt_.factorize(dx, dy);
+  }
+
+  // Factorises at the current iterate, raising the regularisation when the pivots show the
+  // matrix is numerically not quasi-definite.
+  bool factorize() {
+    for (int attempt = 0; attempt < 8; ++attempt) {
+      w_.resize(ns_);
+      for (int k = 0; k < ns_; ++k) w_(k) = 1 / (it_.s(k) / it_.z(k) + delta_);
+      if (factorize_with(w_)) return true;
+      rho_ *= 100;
+      delta_ *= 100;
+      residuals();  // the proximal terms carry the regularisation
+    }
+    return false;
+  }
+
+  // The Newton direction of the regularised KKT conditions with complementarity residual rc.
+  Direction direction(const VectorXd& rc) const {
+    VectorXd rhat(ns_), rhs(n_ + mk_);
+    rhs.head(n_) = -rd_;
+    rhs.tail(mk_) = -re_;
+    VectorXd t = VectorXd::Zero(mk_);
+    for (int k = 0; k < ns_; ++k) {
+      const Side& sd = p_.sides[k];
+      rhat(k) = rk_(k) - rc(k) / it_.z(k);
+      if (sd.bound)
+        rhs(sd.index) -= sd.sigma * w_(k) * rhat(k);
+      else
+        t(sd.index) += sd.sigma * w_(k) * rhat(k);
+    }
+    for (int r = 0; r < mk_; ++r)
+      if (!p_.eq[r]) rhs(n_ + r) = -t(r) / W_(r);
+    const VectorXd sol = kkt_.solve(rhs);
+    Direction d;
+    d.dx = sol.head(n_);
+    d.dy = sol.tail(mk_);
+    for (int r = 0; r < mk_; ++r)
+      if (!p_.eq[r]) d.dy(r) = 0;
+    const VectorXd Adx = p_.A * d.dx;
+    d.dz.resize(ns_);
+    d.ds.resize(ns_);
+    for (int k = 0; k < ns_; ++k) {
+      const Side& sd = p_.sides[k];
+      const double g = sd.sigma * (sd.bound ? d.dx(sd.index) : Adx(sd.index));
+      d.dz(k) = w_(k) * (g + rhat(k));
+      d.ds(k) = -(rc(k) + it_.s(k) * d.dz(k)) / it_.z(k);
+    }
+    return d;
+  }
+
+  double step_length(const Direction& d) const {
+    double a = 1;
+    for (int k = 0; k < ns_; ++k) {
+      if (d.ds(k) < 0) a = std::min(a, -it_.s(k) / d.ds(k));
+      if (d.dz(k) < 0) a = std::min(a, -it_.z(k) / d.dz(k));
+    }
+    return a;
+  }
+
+  // Combined multipliers of the KKT rows and bounds from per-side multipliers (plus the
+  // equality-row multipliers y).
+  void combine(const VectorXd& y, const VectorXd& z, VectorXd& yk, VectorXd& zb) const {
+    yk = y;
+    for (int r = 0; r < mk_; ++r)
+      if (!p_.eq[r]) yk(r) = 0;
+    zb = VectorXd::Zero(n_);
+    for (int k = 0; k < ns_; ++k) {
+      const Side& sd = p_.sides[k];
+      (sd.bound ? zb(sd.index) : yk(sd.index)) += sd.sigma * z(k);
+    }
+  }
+
+  // Support value σ_[lo,hi](v) = hi·v⁺ + lo·v⁻ where components below `noise` are ignored;
+  // +inf when a component pushes against an infinite side.
+  static double support(double lo, double hi, double v, double noise) {
+    if (v > noise) return std::isfinite(hi) ? hi * v : kInf;
+    if (v < -noise) return std::isfinite(lo) ? lo * v : kInf;
+    return 0;
+  }
+
+  // The dual step (δy, δz) as a Farkas certificate of primal infeasibility (scaled problem):
+  // Aᵀδy + δz ≈ 0 and a negative support value over the constraint sets.
+  bool primal_infeasibility_certificate(const Direction& d) const {
+    if (ns_ == 0 && mk_ == 0) return false;
+    VectorXd yk, zb;
+    combine(d.dy, d.dz, yk, zb);
+    const double norm = std::max(yk.lpNorm<Eigen::Infinity>(), zb.lpNorm<Eigen::Infinity>());
+    if (!(norm > 0) || !std::isfinite(norm)) return false;
+    const double eps = kCertificateTol * norm;
+    if ((p_.A.transpose() * yk + zb).lpNorm<Eigen::Infinity>() > eps) return false;
+    double sup = 0;
+    for (int r = 0; r < mk_; ++r) {
+      const int row = p_.origin[r];
+      const bool fixed = row < 0;
+      const double lo = p_.eq[r] ? p_.b(r) : (fixed ? 0 : p_.s.l(r));
+      const double hi = p_.eq[r] ? p_.b(r) : (fixed ? 0 : p_.s.u(r));
+      sup += support(lo, hi, yk(r), eps);
+    }
+    for (int j = 0; j < n_; ++j)
+      if (p_.s.lb(j) != p_.s.ub(j)) sup += support(p_.s.lb(j), p_.s.ub(j), zb(j), eps);
+    return sup < -eps;
+  }
+
+  // The primal step δx as a recession direction along which the objective decreases without
+  // bound: Pδx ≈ 0, qᵀδx < 0, and δx keeps every constraint satisfied.
+  bool dual_infeasibility_certificate(const Direction& d) const {
+    const double norm = d.dx.lpNorm<Eigen::Infinity>();
+    if (!(norm > 0) || !std::isfinite(norm)) return false;
+    const double eps = kCertificateTol * norm;
+    if ((p_.s.P * d.dx).lpNorm<Eigen::Infinity>() > eps) return false;
+    if (p_.s.q.dot(d.dx) > -eps) return false;
+    const VectorXd Adx = p_.A * d.dx;
+    for (int r = 0; r < mk_; ++r) {
+      const double v = Adx(r);
+      if (p_.eq[r] && std::abs(v) > eps) return false;
+      if (!p_.eq[r] && ((std::isfinite(p_.s.u(r)) && v > eps) ||
+                        (std::isfinite(p_.s.l(r)) && v < -eps)))
+        return false;
+    }
+    for (int j = 0; j < n_; ++j) {
+      const double v = d.dx(j);
+      if ((std::isfinite(p_.s.ub(j)) && v > eps) || (std::isfinite(p_.s.lb(j)) && v < -eps))
+        return false;
+    }
+    return true;
+  }
+
+  // x, y, z of the original problem from the scaled iterate.
+  void unscale(SolverResult& r) const {
+    const ScaledQp& s = p_.s;
+    VectorXd yk, zb;
+    combine(it_.y, it_.z, yk, zb);
+    r.x = s.D.cwiseProduct(it_.x);
+    r.y = VectorXd::Zero(qp_.num_constraints());
+    r.z = zb.cwiseQuotient(s.D) / s.c;
+    for (int k = 0; k < mk_; ++k) {
+      const int row = p_.origin[k];
+      if (row >= 0)
+        r.y(row) = s.E(k) * yk(k) / s.c;
+      else
+        r.z(-1 - row) += yk(k) / (s.D(-1 - row) * s.c);
+    }
+    r.has_duals = true;
+  }
+
+  static constexpr double kCertificateTol = 1e-8;
+
+  const QuadraticProgram& qp_;
+  const SolverOptions& o_;
+  IpmProblem p_;
+  IpmKkt kkt_;
+  int n_ = 0, mk_ = 0, ns_ = 0;
+  Iterate it_;
+  VectorXd xi_, lambda_, nu_;
+  double rho_ = 1e-6, delta_ = 1e-4;
+  VectorXd w_, W_;            // per-side weights 1/(s/z + δ), their sums per KKT row
+  VectorXd Ax_, rd_, re_, rk_;  // residuals at the iterate
+};
+
+class InteriorPointSolver : public Solver {
+ public:
+  std::string name() const override { return "shelfplan-ipm"; }
+  std::string version() const override { return "1.0 (shelfplan's own implementation)"; }
+  SolverCapabilities capabilities() const override {
+    SolverCapabilities c;
+    c.linear_constraints = c.equality_constraints = c.bounds = true;
+    c.duals = true;
+    c.detects_infeasibility = c.detects_unboundedness = true;
+    c.accuracy = 1e-7;
+    return c;
+  }
+
+ protected:
+  SolverResult do_solve(const QuadraticProgram& qp, const SolverOptions& options) const override {
+    return IpmRun(qp, options).run();
+  }
+};
+
+}  // namespace
+
+const Solver& interior_point_solver() {
+  static const InteriorPointSolver solver;
+  return solver;
+}
+
+}  // namespace shelfplan
