@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -75,6 +77,29 @@ IpmProblem build_problem(const QuadraticProgram& qp) {
   return p;
 }
 
+// Tuning knobs (`--backend-option KEY=VALUE`): the proximal regularisation of the scaled
+// problem starts at *_init and shrinks with each step down to *_min.
+struct IpmSettings {
+  double rho_init = 1e-6, delta_init = 1e-4;
+  double rho_min = 1e-9, delta_min = 1e-9;
+  double mu_floor = 0.1;  // centring target ≥ mu_floor · tolerance · c / (number of sides)
+
+  static IpmSettings from(const std::map<std::string, std::string>& backend) {
+    IpmSettings s;
+    for (const auto& [key, value] : backend) {
+      double* field = key == "rho_init"     ? &s.rho_init
+                      : key == "delta_init" ? &s.delta_init
+                      : key == "rho_min"    ? &s.rho_min
+                      : key == "delta_min"  ? &s.delta_min
+                      : key == "mu_floor"   ? &s.mu_floor
+                                            : nullptr;
+      if (!field) throw std::invalid_argument("shelfplan-ipm: unknown backend option '" + key + "'");
+      *field = std::stod(value);
+    }
+    return s;
+  }
+};
+
 double elapsed_s(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -97,12 +122,20 @@ class IpmRun {
     n_ = qp.num_variables();
     mk_ = static_cast<int>(p_.A.rows());
     ns_ = static_cast<int>(p_.sides.size());
+    settings_ = IpmSettings::from(options.backend);
+    rho_ = settings_.rho_init;
+    delta_ = settings_.delta_init;
   }
 
   SolverResult run() {
     const auto start = std::chrono::steady_clock::now();
     SolverResult result;
     if (!initial_point()) return fail(result, "the initial KKT system could not be factorised");
+    if (o_.verbose)
+      std::fprintf(stderr, "ipm scaling: c %.2e  D [%.2e, %.2e]  E [%.2e, %.2e]  %d sides\n",
+                   p_.s.c, p_.s.D.minCoeff(), p_.s.D.maxCoeff(),
+                   mk_ > 0 && p_.s.E.size() > 0 ? p_.s.E.minCoeff() : 1.0,
+                   mk_ > 0 && p_.s.E.size() > 0 ? p_.s.E.maxCoeff() : 1.0, ns_);
     const int max_iter = std::max(1, o_.max_iterations);
     int infeasible_count = 0, unbounded_count = 0;
     for (int iter = 0;; ++iter) {
@@ -141,10 +174,14 @@ class IpmRun {
         const double mu_aff =
             (it_.s + alpha * aff.ds).dot(it_.z + alpha * aff.dz) / ns_;
         sigma = std::clamp(std::pow(mu_aff / std::max(mu, 1e-300), 3), 0.0, 1.0);
-        rc += aff.ds.cwiseProduct(aff.dz) - VectorXd::Constant(ns_, sigma * mu);
+        // Complementarity below what the tolerance needs (the unscaled gap is about
+        // Σ sᵢzᵢ / c) only drives s/z to extremes that ruin the conditioning of K.
+        const double mu_floor = settings_.mu_floor * o_.tolerance * p_.s.c / ns_;
+        rc += aff.ds.cwiseProduct(aff.dz) - VectorXd::Constant(ns_, std::max(sigma * mu, mu_floor));
       }
       const Direction d = ns_ > 0 ? direction(rc) : aff;
       alpha = std::min(1.0, 0.995 * step_length(d));
+      if (o_.verbose) std::fprintf(stderr, "         alpha %.3f  sigma %.2e\n", alpha, sigma);
       if (!(alpha > 0) || !std::isfinite(alpha))
         return fail(result, "the step length vanished");
 
@@ -179,13 +216,12 @@ class IpmRun {
       xi_ = it_.x;
       lambda_ = it_.y;
       nu_ = it_.z;
-      rho_ = std::max(kRegMin, (1 - alpha) * rho_);
-      delta_ = std::max(kRegMin, (1 - alpha) * delta_);
+      rho_ = std::max(settings_.rho_min, (1 - alpha) * rho_);
+      delta_ = std::max(settings_.delta_min, (1 - alpha) * delta_);
     }
   }
 
  private:
-  static constexpr double kRegMin = 1e-10;
 
   SolverResult& fail(SolverResult& r, const std::string& why) {
     r.status = SolverStatus::kNumericalError;
@@ -287,15 +323,70 @@ class IpmRun {
     return false;
   }
 
-  // The Newton direction of the regularised KKT conditions with complementarity residual rc.
+  // The Newton direction of the regularised KKT conditions with complementarity residual rc,
+  // refined against the full (not condensed) Newton system: condensing the slacks multiplies
+  // errors in dx by the weights w = 1/(s/z + δ), up to 1/δ near the solution, so the
+  // condensed solve alone leaves dual residuals far above the tolerance.
   Direction direction(const VectorXd& rc) const {
+    Direction d = newton_solve(rd_, re_, rk_, rc);
+    double err = newton_error(d, rc);
+    for (int step = 0; step < kRefinementSteps && err > 1e-15; ++step) {
+      VectorXd e1, e2, e3, e4;
+      newton_residual(d, rc, e1, e2, e3, e4);
+      const Direction c = newton_solve(e1, e2, e3, e4);
+      Direction next = d;
+      next.dx += c.dx;
+      next.dy += c.dy;
+      next.ds += c.ds;
+      next.dz += c.dz;
+      const double next_err = newton_error(next, rc);
+      if (o_.verbose) std::fprintf(stderr, "           refine %d: %.2e -> %.2e\n", step, err, next_err);
+      // Refinement stalls or diverges once the factorisation has lost all digits.
+      if (!(next_err < 0.5 * err)) break;
+      d = std::move(next);
+      err = next_err;
+    }
+    return d;
+  }
+
+  double newton_error(const Direction& d, const VectorXd& rc) const {
+    VectorXd e1, e2, e3, e4;
+    newton_residual(d, rc, e1, e2, e3, e4);
+    return std::max({e1.lpNorm<Eigen::Infinity>(), e2.lpNorm<Eigen::Infinity>(),
+                     e3.lpNorm<Eigen::Infinity>(), e4.lpNorm<Eigen::Infinity>()});
+  }
+
+  // Residuals of the full Newton system at direction d (zero for an exact solve).
+  void newton_residual(const Direction& d, const VectorXd& rc, VectorXd& e1, VectorXd& e2,
+                       VectorXd& e3, VectorXd& e4) const {
+    VectorXd yk, zb;
+    combine(d.dy, d.dz, yk, zb);
+    e1 = p_.s.P * d.dx + rho_ * d.dx + p_.A.transpose() * yk + zb + rd_;
+    const VectorXd Adx = p_.A * d.dx;
+    e2 = VectorXd::Zero(mk_);
+    for (int r = 0; r < mk_; ++r)
+      if (p_.eq[r]) e2(r) = Adx(r) - delta_ * d.dy(r) + re_(r);
+    e3.resize(ns_);
+    e4.resize(ns_);
+    for (int k = 0; k < ns_; ++k) {
+      const Side& sd = p_.sides[k];
+      const double g = sd.sigma * (sd.bound ? d.dx(sd.index) : Adx(sd.index));
+      e3(k) = g + d.ds(k) - delta_ * d.dz(k) + rk_(k);
+      e4(k) = it_.z(k) * d.ds(k) + it_.s(k) * d.dz(k) + rc(k);
+    }
+  }
+
+  // −M⁻¹(rd, re, rk, rc) for the Newton matrix M at the iterate, through the condensed KKT
+  // factorisation.
+  Direction newton_solve(const VectorXd& rd, const VectorXd& re, const VectorXd& rk,
+                         const VectorXd& rc) const {
     VectorXd rhat(ns_), rhs(n_ + mk_);
-    rhs.head(n_) = -rd_;
-    rhs.tail(mk_) = -re_;
+    rhs.head(n_) = -rd;
+    rhs.tail(mk_) = -re;
     VectorXd t = VectorXd::Zero(mk_);
     for (int k = 0; k < ns_; ++k) {
       const Side& sd = p_.sides[k];
-      rhat(k) = rk_(k) - rc(k) / it_.z(k);
+      rhat(k) = rk(k) - rc(k) / it_.z(k);
       if (sd.bound)
         rhs(sd.index) -= sd.sigma * w_(k) * rhat(k);
       else
@@ -417,6 +508,7 @@ class IpmRun {
   }
 
   static constexpr double kCertificateTol = 1e-8;
+  static constexpr int kRefinementSteps = 3;
 
   const QuadraticProgram& qp_;
   const SolverOptions& o_;
@@ -425,7 +517,8 @@ class IpmRun {
   int n_ = 0, mk_ = 0, ns_ = 0;
   Iterate it_;
   VectorXd xi_, lambda_, nu_;
-  double rho_ = 1e-6, delta_ = 1e-4;
+  IpmSettings settings_;
+  double rho_, delta_;
   VectorXd w_, W_;            // per-side weights 1/(s/z + δ), their sums per KKT row
   VectorXd Ax_, rd_, re_, rk_;  // residuals at the iterate
 };
