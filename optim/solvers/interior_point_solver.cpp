@@ -82,10 +82,10 @@ IpmProblem build_problem(const QuadraticProgram& qp) {
 struct IpmSettings {
   double rho_init = 1e-6, delta_init = 1e-4;
   double rho_min = 1e-9, delta_min = 1e-9;
-  double mu_floor = 0.1;  // centring target ≥ mu_floor · tolerance · c / (number of sides)
+  double mu_floor = 0.01;  // centring target ≥ mu_floor · tolerance · c / (number of sides)
 
-  static IpmSettings from(const std::map<std::string, std::string>& backend) {
-    IpmSettings s;
+  // `base` with the fields named in `backend` replaced.
+  static IpmSettings from(const std::map<std::string, std::string>& backend, IpmSettings s) {
     for (const auto& [key, value] : backend) {
       double* field = key == "rho_init"     ? &s.rho_init
                       : key == "delta_init" ? &s.delta_init
@@ -117,12 +117,12 @@ struct Direction {
 
 class IpmRun {
  public:
-  IpmRun(const QuadraticProgram& qp, const SolverOptions& options)
+  IpmRun(const QuadraticProgram& qp, const SolverOptions& options, const IpmSettings& settings)
       : qp_(qp), o_(options), p_(build_problem(qp)), kkt_(p_.s.P, p_.A) {
     n_ = qp.num_variables();
     mk_ = static_cast<int>(p_.A.rows());
     ns_ = static_cast<int>(p_.sides.size());
-    settings_ = IpmSettings::from(options.backend);
+    settings_ = settings;
     rho_ = settings_.rho_init;
     delta_ = settings_.delta_init;
   }
@@ -152,16 +152,27 @@ class IpmRun {
         result.message = "shelfplan-ipm: optimal (" + std::to_string(iter) + " iterations)";
         return result;
       }
-      if (iter >= max_iter) {
-        result.status = SolverStatus::kIterationLimit;
-        result.message = "shelfplan-ipm: iteration limit reached";
-        return result;
+      // Past the point where rounding dominates, iterates wander; the best one is kept and a
+      // run without progress for kStallIterations stops early.
+      const double score = std::max({res.primal, res.dual, res.gap});
+      // Only the tail counts: complementarity at its floor, residuals no longer halving.
+      const bool at_floor = ns_ == 0 || mu <= 10 * settings_.mu_floor * o_.tolerance * p_.s.c / ns_;
+      if (score < 0.5 * progress_score_ || !at_floor) {
+        progress_score_ = score;
+        last_progress_ = iter;
       }
-      if (elapsed_s(start) > o_.time_limit_s) {
-        result.status = SolverStatus::kTimeLimit;
-        result.message = "shelfplan-ipm: time limit reached";
-        return result;
+      if (score < best_score_ || best_.x.size() == 0) {
+        best_score_ = score;
+        best_ = result;
       }
+      if (iter >= max_iter)
+        return finish(result, SolverStatus::kIterationLimit, "iteration limit reached");
+      if (elapsed_s(start) > o_.time_limit_s)
+        return finish(result, SolverStatus::kTimeLimit, "time limit reached");
+      if (iter - last_progress_ > kStallIterations)
+        return finish(result, SolverStatus::kNumericalError,
+                      "stalled: no progress in " + std::to_string(kStallIterations) +
+                          " iterations (best max residual " + std::to_string(best_score_) + ")");
 
       residuals();
       if (!factorize()) return fail(result, "the KKT system could not be factorised");
@@ -224,7 +235,18 @@ class IpmRun {
  private:
 
   SolverResult& fail(SolverResult& r, const std::string& why) {
-    r.status = SolverStatus::kNumericalError;
+    return finish(r, SolverStatus::kNumericalError, why);
+  }
+
+  // A run that ends unsolved reports its best iterate.
+  SolverResult& finish(SolverResult& r, SolverStatus status, const std::string& why) {
+    if (best_.x.size() == n_) {
+      r.x = best_.x;
+      r.y = best_.y;
+      r.z = best_.z;
+      r.has_duals = true;
+    }
+    r.status = status;
     r.message = "shelfplan-ipm: " + why;
     return r;
   }
@@ -509,6 +531,10 @@ class IpmRun {
 
   static constexpr double kCertificateTol = 1e-8;
   static constexpr int kRefinementSteps = 3;
+  static constexpr int kStallIterations = 60;
+  SolverResult best_;
+  double best_score_ = kInf, progress_score_ = kInf;
+  int last_progress_ = 0;
 
   const QuadraticProgram& qp_;
   const SolverOptions& o_;
@@ -538,7 +564,45 @@ class InteriorPointSolver : public Solver {
 
  protected:
   SolverResult do_solve(const QuadraticProgram& qp, const SolverOptions& options) const override {
-    return IpmRun(qp, options).run();
+    // The tail of an interior-point run near the limits of double precision is sensitive to
+    // the regularisation floor and the complementarity floor (measured on Maros–Meszaros: each
+    // setting alone loses a different few problems), so a run that stalls or breaks down is
+    // repeated with the next setting, within the same time limit. Infeasibility,
+    // unboundedness and the limits are final.
+    static const IpmSettings kAttempts[] = {
+        {1e-6, 1e-4, 1e-9, 1e-9, 0.01},
+        {1e-6, 1e-4, 1e-9, 1e-9, 0.1},
+        {1e-6, 1e-4, 1e-10, 1e-10, 0.1},
+        {1e-6, 1e-4, 1e-8, 1e-8, 0.1},
+    };
+    const auto start = std::chrono::steady_clock::now();
+    SolverResult best;
+    double best_score = kInf;
+    int iterations = 0, attempt = 0;
+    for (const IpmSettings& base : kAttempts) {
+      ++attempt;
+      SolverOptions o = options;
+      o.time_limit_s = options.time_limit_s - elapsed_s(start);
+      o.max_iterations = options.max_iterations - iterations;
+      SolverResult r = IpmRun(qp, o, IpmSettings::from(options.backend, base)).run();
+      iterations += r.iterations;
+      r.iterations = iterations;
+      if (attempt > 1) r.message += " (attempt " + std::to_string(attempt) + ")";
+      if (r.status != SolverStatus::kNumericalError) return r;
+      const double score = r.x.size() == qp.num_variables()
+                               ? [&] {
+                                   const QpResiduals res = compute_residuals(qp, r.x, &r.y, &r.z);
+                                   return std::max({res.primal, res.dual, res.gap});
+                                 }()
+                               : kInf;
+      if (score < best_score || best.x.size() == 0) {
+        best_score = score;
+        best = r;
+      }
+      if (o.time_limit_s <= 0 || o.max_iterations <= 0) break;
+    }
+    best.iterations = iterations;
+    return best;
   }
 };
 
