@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <stdexcept>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -84,19 +84,27 @@ struct IpmSettings {
   double rho_min = 1e-9, delta_min = 1e-9;
   double mu_floor = 0.01;  // centring target ≥ mu_floor · tolerance · c / (number of sides)
 
-  // `base` with the fields named in `backend` replaced.
-  static IpmSettings from(const std::map<std::string, std::string>& backend, IpmSettings s) {
+  // Replaces the fields named in `backend`; returns what is wrong with an option ("" if
+  // nothing).
+  std::string apply(const std::map<std::string, std::string>& backend) {
     for (const auto& [key, value] : backend) {
-      double* field = key == "rho_init"     ? &s.rho_init
-                      : key == "delta_init" ? &s.delta_init
-                      : key == "rho_min"    ? &s.rho_min
-                      : key == "delta_min"  ? &s.delta_min
-                      : key == "mu_floor"   ? &s.mu_floor
+      double* field = key == "rho_init"     ? &rho_init
+                      : key == "delta_init" ? &delta_init
+                      : key == "rho_min"    ? &rho_min
+                      : key == "delta_min"  ? &delta_min
+                      : key == "mu_floor"   ? &mu_floor
                                             : nullptr;
-      if (!field) throw std::invalid_argument("shelfplan-ipm: unknown backend option '" + key + "'");
-      *field = std::stod(value);
+      if (!field)
+        return "shelfplan-ipm: unknown backend option '" + key +
+               "' (known: rho_init, delta_init, rho_min, delta_min, mu_floor)";
+      char* end = nullptr;
+      const double v = std::strtod(value.c_str(), &end);
+      if (value.empty() || *end != 0 || !(v >= 0) || !std::isfinite(v))
+        return "shelfplan-ipm: backend option " + key + "=" + value +
+               " is not a non-negative number";
+      *field = v;
     }
-    return s;
+    return "";
   }
 };
 
@@ -575,6 +583,12 @@ class InteriorPointSolver : public Solver {
         {1e-6, 1e-4, 1e-10, 1e-10, 0.1},
         {1e-6, 1e-4, 1e-8, 1e-8, 0.1},
     };
+    if (IpmSettings probe; !probe.apply(options.backend).empty()) {
+      SolverResult r;
+      r.status = SolverStatus::kUnsupported;
+      r.message = probe.apply(options.backend);
+      return r;
+    }
     const auto start = std::chrono::steady_clock::now();
     SolverResult best;
     double best_score = kInf;
@@ -584,7 +598,9 @@ class InteriorPointSolver : public Solver {
       SolverOptions o = options;
       o.time_limit_s = options.time_limit_s - elapsed_s(start);
       o.max_iterations = options.max_iterations - iterations;
-      SolverResult r = IpmRun(qp, o, IpmSettings::from(options.backend, base)).run();
+      IpmSettings settings = base;
+      settings.apply(options.backend);
+      SolverResult r = IpmRun(qp, o, settings).run();
       iterations += r.iterations;
       r.iterations = iterations;
       if (attempt > 1) r.message += " (attempt " + std::to_string(attempt) + ")";
