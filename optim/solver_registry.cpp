@@ -36,10 +36,12 @@ std::vector<std::string> solver_names() {
 
 const Solver* choose_solver(const QuadraticProgram& qp) {
   // Measured (docs/solver-benchmark.md): shelfplan-gi is the fastest and exact to rounding on
-  // strictly convex linearly constrained QPs (it declines anything else), Ipopt takes every
-  // convex QP including cones, CLP's barrier is faster than Ipopt on LP-like problems but less
-  // reliable. A backend that declines the problem (unsupported_reason) is skipped.
-  static const char* const kPreference[] = {"shelfplan-gi", "ipopt", "clp", "nlopt-slsqp"};
+  // strictly convex linearly constrained QPs (it declines anything else), shelfplan-ipm
+  // solves 70/72 Maros–Meszaros problems at 1e-6 (Ipopt 49/72) in an eighth of Ipopt's
+  // shifted geometric mean time but takes no cones, Ipopt takes every convex QP including
+  // cones. A backend that declines the problem (unsupported_reason) is skipped.
+  static const char* const kPreference[] = {"shelfplan-gi", "shelfplan-ipm", "ipopt", "clp",
+                                            "nlopt-slsqp"};
   for (const char* name : kPreference) {
     const Solver* s = find_solver(name);
     if (s && s->available() && s->unsupported_reason(qp).empty()) return s;
