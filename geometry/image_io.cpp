@@ -51,6 +51,13 @@ WriteStatus write_png(const std::string& path, int width, int height, int channe
 
 }  // namespace
 
+WriteStatus write_rgb_png(const std::string& path, int width, int height,
+                          const std::vector<uint8_t>& rgb) {
+  if (width <= 0 || height <= 0 || rgb.size() != static_cast<size_t>(width) * height * 3)
+    return {false, "RGB image size does not match its width and height"};
+  return write_png(path, width, height, 3, 8, rgb);
+}
+
 WriteStatus write_depth_png(const std::string& path, const DepthImage& image, DepthPngMode mode) {
   const int w = image.width(), h = image.height();
   const size_t n = static_cast<size_t>(w) * h;

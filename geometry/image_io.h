@@ -24,6 +24,9 @@ WriteStatus write_depth_png(const std::string& path, const DepthImage& image,
 // RGB image of per-pixel labels (label_color), e.g. the ground truth image.label.
 WriteStatus write_label_png(const std::string& path, int width, int height,
                             const std::vector<uint8_t>& labels);
+// 8-bit RGB image, row-major, 3 bytes per pixel (e.g. sim/frame_renderer.h's shaded frames).
+WriteStatus write_rgb_png(const std::string& path, int width, int height,
+                          const std::vector<uint8_t>& rgb);
 
 // ASCII PLY with x y z, red green blue from `labels` (label_color) and a `label` property;
 // `truth` (optional, same length) adds a `truth` property.

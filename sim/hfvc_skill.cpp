@@ -40,19 +40,27 @@ namespace {
 double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 // Hand axes to try for a contact with outward normal n (world): straight along -n, then tilted
-// towards the inside of the shelf (+x) and downwards, up to max_tilt; four rolls each.
+// towards the inside of the shelf (+x) and downwards, then sideways (either way, so the wrist
+// can lean away from a side wall the object stands next to), up to max_tilt; four rolls each.
 std::vector<Pose> precontact_candidates(const Eigen::Vector3d& point, const Eigen::Vector3d& n,
                                         double offset, double max_tilt) {
   const Eigen::Vector3d a = -n.normalized();
   std::vector<Eigen::Vector3d> dirs{a};
-  for (const double t : {0.35, 0.7, 1.05}) {
-    if (t > max_tilt + 1e-9) break;
-    for (const Eigen::Vector3d& u :
-         {Eigen::Vector3d(-Eigen::Vector3d::UnitZ()), Eigen::Vector3d(Eigen::Vector3d::UnitX())}) {
-      Eigen::Vector3d w = u - u.dot(a) * a;
-      if (w.norm() < 1e-6) continue;
-      w.normalize();
-      dirs.push_back(std::cos(t) * a + std::sin(t) * w);
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(),
+                        z = Eigen::Vector3d::UnitZ();
+  // Sideways tilts only after all the others: they put the arm across the shelf, which a
+  // pose in the open middle does not need.
+  for (const std::vector<Eigen::Vector3d>& group :
+       {std::vector<Eigen::Vector3d>{-z, x}, std::vector<Eigen::Vector3d>{y, -y}}) {
+    for (const double deg : {20.0, 40.0, 60.0}) {
+      const double t = deg * M_PI / 180;  // exact: 60° must pass a 60° max_tilt
+      if (t > max_tilt + 1e-9) break;
+      for (const Eigen::Vector3d& u : group) {
+        Eigen::Vector3d w = u - u.dot(a) * a;
+        if (w.norm() < 1e-6) continue;
+        w.normalize();
+        dirs.push_back(std::cos(t) * a + std::sin(t) * w);
+      }
     }
   }
   std::vector<Pose> out;
@@ -61,7 +69,10 @@ std::vector<Pose> precontact_candidates(const Eigen::Vector3d& point, const Eige
     for (int roll = 0; roll < 4; ++roll) {
       Pose T = Pose::Identity();
       T.linear() = frame_from_z(d, roll * M_PI / 2);
-      T.translation() = point - offset * d;
+      // Off the point along its normal whatever the tilt (the pre-contact pose): the
+      // approach then moves the tips straight onto the surface, and a tilted hand keeps its
+      // tips as far from a neighbouring wall as the contact point is.
+      T.translation() = point - offset * a;
       out.push_back(T);
     }
   }
@@ -69,6 +80,16 @@ std::vector<Pose> precontact_candidates(const Eigen::Vector3d& point, const Eige
 }
 
 }  // namespace
+
+double assumed_hand_friction(double finger_friction, double env_friction, double factor) {
+  const double mu = factor * finger_friction;
+  // A top slide drags the object by hand friction against floor friction: told no more than the
+  // floor's, the force QP has no solution although the pads could do it. Then keep the same
+  // fraction of the pads' surplus over the floor instead.
+  if (mu <= env_friction && finger_friction > env_friction)
+    return env_friction + factor * (finger_friction - env_friction);
+  return mu;
+}
 
 Outcome execute_hfvc(World& world, const HfvcParameter& p, const SkillOptions& o,
                      ExecutionLog* log) {
@@ -109,11 +130,11 @@ Outcome execute_hfvc(World& world, const HfvcParameter& p, const SkillOptions& o
   run.set_phase("enter");
   if (!run.follow_waypoints(plan->line, o.cartesian_speed)) return done();
 
-  // 2. Approach along the hand axis until the F/T reading shows contact.
+  // 2. Approach along -normal until the F/T reading shows contact.
   run.set_phase("approach");
   run.cartesian().reset(plan->goal_tcp, plan->line.back());
   Vector6d v = Vector6d::Zero();
-  v[2] = o.approach_speed;
+  v.head<3>() = plan->goal_tcp.linear().transpose() * (-n_w * o.approach_speed);
   run.cartesian().set_command(HandCommand::velocity(v));
   const long max_steps =
       std::lround((o.precontact_offset + o.approach_overshoot) / o.approach_speed / dt);
@@ -144,7 +165,8 @@ Outcome execute_hfvc(World& world, const HfvcParameter& p, const SkillOptions& o
   problem.subgoal = p.subgoal;
   problem.hand = HandContact::at(p.contact_point, p.contact_normal.normalized());
   problem.env_friction = world.spec().object.friction;
-  problem.hand_friction = o.hand_friction_factor * world.options().finger_friction;
+  problem.hand_friction = assumed_hand_friction(world.options().finger_friction,
+                                                problem.env_friction, o.hand_friction_factor);
   HfvcSynthesizer synth(problem, o.hfvc);
   run.cartesian().set_target(world.tcp_pose());
   double best_pos = 1e9, best_rot = 1e9, last_improvement = world.time();

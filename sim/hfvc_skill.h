@@ -27,6 +27,11 @@ struct HfvcParameter {
 Outcome execute_hfvc(World& world, const HfvcParameter& parameter, const SkillOptions& options,
                      ExecutionLog* log = nullptr);
 
+// The hand-object friction the synthesiser is told: `factor` times the pads' true friction, so
+// the force QP keeps a margin of normal force, but above the object-shelf friction whenever the
+// pads have more (else a top slide would be infeasible on paper only).
+double assumed_hand_friction(double finger_friction, double env_friction, double factor);
+
 // The hand command of an optim/hfvc command, mapped from its hand frame H to the TCP frame.
 HandCommand hand_command_from_hfvc(const HfvcCommand& command, const Pose& tcp_pose);
 

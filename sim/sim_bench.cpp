@@ -4,6 +4,7 @@
 
 #include "sim/hfvc_skill.h"
 #include "sim/panda.h"
+#include "sim/standard_scenes.h"
 
 namespace shelfplan {
 namespace {
@@ -11,12 +12,7 @@ double cpu_now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 }  // namespace
 
 SimBenchResult run_sim_bench(int executions, const SkillOptions& options) {
-  WorldSpec spec;
-  spec.robot_base.translation() << -0.60, 0, -0.40;
-  spec.object.primitive = Primitive::cuboid(0.06, 0.10, 0.08);
-  spec.object.mass = 0.3;
-  spec.object.friction = 0.4;
-  spec.object_pose.translation() << -0.08, 0, 0.04;
+  const WorldSpec spec = push_box_world_spec();
   World world(spec);
   SimBenchResult r;
   r.solver = options.hfvc.solver.empty() ? "ipopt" : options.hfvc.solver;
@@ -39,12 +35,7 @@ SimBenchResult run_sim_bench(int executions, const SkillOptions& options) {
   long syntheses = 0;
   for (int i = 0; i < executions; ++i) {
     fresh.restore(start);
-    HfvcParameter p;
-    p.contact_point << -0.03, 0, 0;
-    p.contact_normal << -1, 0, 0;
-    p.subgoal = spec.object_pose;
-    p.subgoal.translation().x() += 0.04 + 0.01 * (i % 3);
-    p.subgoal.translation().y() += 0.01 * ((i % 5) - 2);
+    const HfvcParameter p = front_push_parameter(spec, 0.04 + 0.01 * (i % 3), 0.01 * ((i % 5) - 2));
     const Outcome o = execute_hfvc(fresh, p, options);
     r.executions++;
     r.sim_time_s += o.sim_time_s;

@@ -1,30 +1,21 @@
 // HFVC skill executions end to end: planning, approach, synthesis every step, control.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "geometry/catalogue.h"
 #include "sim/hfvc_skill.h"
 #include "sim/panda.h"
+#include "sim/skill_parameters.h"
+#include "sim/standard_scenes.h"
 
 namespace shelfplan {
 namespace {
 
-WorldSpec base_spec() {
-  WorldSpec spec;
-  spec.robot_base.translation() << -0.60, 0, -0.40;
-  return spec;
-}
-
 TEST(HfvcSkill, FrontPushMovesABox) {
-  WorldSpec spec = base_spec();
-  spec.object.primitive = Primitive::cuboid(0.06, 0.10, 0.08);
-  spec.object.mass = 0.3;
-  spec.object.friction = 0.4;
-  spec.object_pose.translation() << -0.08, 0, 0.04;
+  const WorldSpec spec = push_box_world_spec();
   World world(spec);
-  HfvcParameter p;
-  p.contact_point << -0.03, 0, 0;
-  p.contact_normal << -1, 0, 0;
-  p.subgoal = spec.object_pose;
-  p.subgoal.translation().x() += 0.06;
+  const HfvcParameter p = front_push_parameter(spec, 0.06);
   const Outcome out = execute_hfvc(world, p, SkillOptions{});
   EXPECT_EQ(out.status, ExecutionStatus::kCompleted) << out.message;
   EXPECT_TRUE(out.faults.empty()) << out.message;
@@ -35,9 +26,48 @@ TEST(HfvcSkill, FrontPushMovesABox) {
   EXPECT_GT(out.syntheses, 100);
 }
 
+TEST(HfvcSkill, TopContactSlideDragsABoxAlongTheWall) {
+  // problems/tasks/demo.yaml: a gelatin box standing 1 mm from the left wall, yaw 90 deg; its
+  // parameter "top-slide-to-the-front" presses on the top face and drags it 5 cm to the front.
+  WorldSpec spec = standard_world_spec();
+  const auto gelatin = find_catalogue_entry("gelatin_box");
+  ASSERT_TRUE(gelatin.has_value());
+  spec.object.name = "gelatin_box";
+  spec.object.primitive = gelatin->primitive;
+  spec.object.mass = gelatin->mass;
+  spec.object.friction = 0.6;
+  spec.object_pose.linear() =
+      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  spec.object_pose.translation() << 0.05, 0.285, 0.0365;
+  const std::vector<HfvcParameter> params = load_hfvc_parameters(
+      std::string(SHELFPLAN_SOURCE_DIR) + "/problems/execute/demo_hfvc.yaml", spec.object_pose);
+  const auto it = std::find_if(params.begin(), params.end(), [](const HfvcParameter& p) {
+    return p.label == "top-slide-to-the-front";
+  });
+  ASSERT_NE(it, params.end());
+  ASSERT_GT(it->contact_normal.z(), 0.9);  // a top contact
+  World world(spec);
+  const Outcome out = execute_hfvc(world, *it, SkillOptions{});
+  EXPECT_EQ(out.status, ExecutionStatus::kCompleted) << out.message;
+  EXPECT_TRUE(out.faults.empty()) << out.message;
+  const Eigen::Vector3d towards =
+      (it->subgoal.translation() - spec.object_pose.translation()).normalized();
+  const double moved =
+      (out.reached_pose.translation() - spec.object_pose.translation()).dot(towards);
+  EXPECT_GE(moved, 0.02) << out.message;
+  EXPECT_LT(out.up_axis_angle, 5 * M_PI / 180);  // slid, not tipped
+  EXPECT_TRUE(out.preconditions_satisfied) << out.message;
+}
+
+TEST(HfvcSkill, AssumedHandFrictionStaysAboveTheFloorsWhenThePadsCan) {
+  EXPECT_DOUBLE_EQ(assumed_hand_friction(1.0, 0.4, 0.5), 0.5);   // plain margin
+  EXPECT_DOUBLE_EQ(assumed_hand_friction(1.0, 0.6, 0.5), 0.8);   // half the surplus
+  EXPECT_DOUBLE_EQ(assumed_hand_friction(0.5, 0.6, 0.5), 0.25);  // pads cannot drag: as is
+}
+
 TEST(HfvcSkill, PivotAgainstTheBackWallRotatesABox) {
   // problems/hfvc/box_pivot_wall.yaml: a cracker box tipped about its bottom back edge.
-  WorldSpec spec = base_spec();
+  WorldSpec spec = standard_world_spec();
   spec.object.primitive = Primitive::cuboid(0.06, 0.158, 0.21);
   spec.object.mass = 0.411;
   spec.object.friction = 0.5;
@@ -57,17 +87,10 @@ TEST(HfvcSkill, PivotAgainstTheBackWallRotatesABox) {
 }
 
 TEST(HfvcSkill, ExecutionsFromARestoredStateAreIdentical) {
-  WorldSpec spec = base_spec();
-  spec.object.primitive = Primitive::cuboid(0.06, 0.10, 0.08);
-  spec.object.mass = 0.3;
-  spec.object_pose.translation() << -0.08, 0.05, 0.04;
+  const WorldSpec spec = push_box_world_spec(0.05);
   World world(spec);
   const WorldState start = world.save();
-  HfvcParameter p;
-  p.contact_point << -0.03, 0, 0;
-  p.contact_normal << -1, 0, 0;
-  p.subgoal = spec.object_pose;
-  p.subgoal.translation().x() += 0.05;
+  const HfvcParameter p = front_push_parameter(spec, 0.05);
   const Outcome a = execute_hfvc(world, p, SkillOptions{});
   const WorldState after_a = world.save();
   world.restore(start);

@@ -3,20 +3,13 @@
 
 #include "sim/controller.h"
 #include "sim/panda.h"
+#include "sim/standard_scenes.h"
 #include "sim/world.h"
 
 namespace shelfplan {
 namespace {
 
-WorldSpec box_world() {
-  WorldSpec spec;
-  spec.robot_base.translation() << -0.60, 0, -0.40;
-  spec.object.primitive = Primitive::cuboid(0.06, 0.10, 0.08);
-  spec.object.mass = 0.3;
-  spec.object.friction = 0.4;
-  spec.object_pose.translation() << -0.08, 0, 0.04;
-  return spec;
-}
+WorldSpec box_world() { return push_box_world_spec(); }
 
 TEST(World, GravityCompensationHoldsPosture) {
   World w(box_world());
