@@ -41,12 +41,23 @@ class GiState {
   }
 
   // Adds the normal whose d = Jᵀn was just computed. False when it is linearly dependent on
-  // the active normals. One Householder reflection of the trailing n − q columns of J maps
-  // d₂ to a multiple of e₁ (the same as Goldfarb–Idnani's sequence of Givens rotations, but
-  // a rank-1 update that vectorises: measured 2× faster at n = 60).
+  // the active normals. d₂ is mapped to a multiple of e₁ by Goldfarb–Idnani's sequence of
+  // Givens rotations of the trailing n − q columns of J while there are few of them, and by
+  // one Householder reflection (a rank-1 update that vectorises) above kGivensMax: measured
+  // (tests/bench/solvers_bench.cpp) 1.6× faster at n = 60, but slower than Givens on the
+  // 16–25-variable HFVC QPs.
   bool add(Eigen::VectorXd& d, double norm_np) {
     const int k = n_ - iq_;
-    if (k > 1) {
+    if (k > 1 && k <= kGivensMax) {
+      for (int j = n_ - 1; j > iq_; --j) {
+        const double a = d(j - 1), b = d(j);
+        if (b == 0) continue;
+        const double h = std::sqrt(a * a + b * b), c = a / h, s = b / h;
+        d(j - 1) = h;
+        d(j) = 0;
+        rotate_columns(j - 1, j, c, s);
+      }
+    } else if (k > 1) {
       double tau = 0, beta = 0;
       auto tail = d.tail(k);
       auto essential = essential_.head(k - 1);
@@ -91,6 +102,7 @@ class GiState {
   }
 
   Eigen::MatrixXd J_, R_;
+  static constexpr int kGivensMax = 24;
   Eigen::VectorXd essential_, workspace_;  // Householder vector and scratch for add()
   int n_;
   int iq_ = 0;
