@@ -149,10 +149,11 @@ Eigen::VectorXd JointController::torques(const Eigen::VectorXd& q, const Eigen::
   Eigen::VectorXd qdd = Eigen::VectorXd::Zero(n);
   qdd.head(arm_dofs_) = qdd_des.head(arm_dofs_);
   Eigen::VectorXd tau = model_.inverse_dynamics(base_, q, qd, qdd, Eigen::Vector3d(0, 0, -9.81));
-  for (int i = 0; i < arm_dofs_; ++i) {
-    const double m = M(i, i);
-    tau[i] += m * w * w * (q_des[i] - q[i]) + 2.0 * m * w * (qd_des[i] - qd[i]);
-  }
+  // Feedback through the full arm inertia (computed torque): per-joint gains from the diagonal
+  // alone go unstable where joints 1 and 3 nearly align (small q2), which top grasps reach.
+  const Eigen::VectorXd e = q_des.head(arm_dofs_) - q.head(arm_dofs_);
+  const Eigen::VectorXd ed = qd_des.head(arm_dofs_) - qd.head(arm_dofs_);
+  tau.head(arm_dofs_) += M.topLeftCorner(arm_dofs_, arm_dofs_) * (w * w * e + 2.0 * w * ed);
   apply_finger_command(fingers_, q, qd, arm_dofs_, n - arm_dofs_, &tau);
   const bool sat = clip_torques(model_, &tau);
   if (saturated) *saturated = sat;

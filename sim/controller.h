@@ -100,9 +100,10 @@ void apply_finger_command(const FingerCommand& f, const Eigen::VectorXd& q,
                           const Eigen::VectorXd& qd, int first_finger_dof, int num_fingers,
                           Eigen::VectorXd* tau);
 
-// Joint-space tracking for free motion: tau = ID(q, qd, qdd_d) + K (q_d - q) + D (qd_d - qd), with
-// K, D per joint chosen from the mass-matrix diagonal for a critically damped response at
-// `bandwidth` (rad/s): stable at 1 kHz for the light wrist as well as the heavy shoulder.
+// Joint-space tracking for free motion (computed torque): tau = ID(q, qd, qdd_d) +
+// M(q) (w^2 (q_d - q) + 2 w (qd_d - qd)), a critically damped error response at w = `bandwidth`
+// (rad/s) for every joint, light wrist and heavy shoulder alike, also where joints couple
+// strongly (per-joint gains from M's diagonal went unstable with joints 1 and 3 nearly aligned).
 struct JointControllerOptions {
   double bandwidth = 30;  // rad/s
 };

@@ -1,5 +1,6 @@
-// `shelfplan execute TASK --skill hfvc --param K --params FILE`: runs one skill parameter in the
-// Bullet world built from the task's start state and prints the outcome (docs/sim.md).
+// `shelfplan execute TASK --skill hfvc|pick-place --param K --params FILE`: runs one skill
+// parameter in the Bullet world built from the task's start state and prints the outcome
+// (docs/sim.md). Both skills write the same JSON keys; each adds a few of its own.
 #include <cstdio>
 
 #include "engine/cli/command.h"
@@ -8,6 +9,7 @@
 #include "engine/task_world.h"
 #include "geometry/input_error.h"
 #include "sim/hfvc_skill.h"
+#include "sim/pick_place_skill.h"
 #include "sim/skill_parameters.h"
 
 namespace shelfplan::cli {
@@ -33,16 +35,8 @@ class ExecuteCommand : public Command {
     if (!png_.empty())
       throw InputError("", 0, 0, "--png",
                        "PNG frames are not built yet (sim/ has no renderer hooked up)");
-    if (skill_ == "pick-place")
-      throw InputError("", 0, 0, "--skill",
-                       "pick-place execution is not built yet; only hfvc runs");
     const TaskProblem task = load_task_problem(path_);
     const WorldSpec spec = task_world_spec(task);
-    const std::vector<HfvcParameter> params = load_hfvc_parameters(params_, task.start);
-    if (index_ < 0 || index_ >= static_cast<int>(params.size()))
-      throw InputError(
-          params_, 0, 0, "--param",
-          "index out of range (the file has " + std::to_string(params.size()) + " parameters)");
     SkillOptions options;
     if (!common.solver.empty()) options.hfvc.solver = common.solver;
     options.pose_noise_position = noise_p_;
@@ -52,9 +46,35 @@ class ExecuteCommand : public Command {
     options.log_period = log_.empty() ? 0 : 10;
     World world(spec);
     ExecutionLog log;
-    Progress(common.quiet).line("executing " + params[static_cast<size_t>(index_)].label);
-    const Outcome out = execute_hfvc(world, params[static_cast<size_t>(index_)], options, &log);
-    std::printf("skill          hfvc  %s\n", params[static_cast<size_t>(index_)].label.c_str());
+    Outcome out;
+    std::string label;
+    nlohmann::json extra = nlohmann::json::object();
+    if (skill_ == "hfvc") {
+      const std::vector<HfvcParameter> params = load_hfvc_parameters(params_, task.start);
+      check_index(params.size());
+      label = params[static_cast<size_t>(index_)].label;
+      Progress(common.quiet).line("executing " + label);
+      out = execute_hfvc(world, params[static_cast<size_t>(index_)], options, &log);
+      extra["hfvc_solver"] = options.hfvc.solver;
+    } else {
+      PickPlaceOptions pp;
+      pp.grasps.max_width = options.max_grasp_width;
+      const std::vector<PickPlaceParameter> params =
+          load_pick_place_parameters(params_, spec.object.primitive, spec.shelf, pp.grasps);
+      check_index(params.size());
+      label = params[static_cast<size_t>(index_)].label;
+      Progress(common.quiet).line("executing " + label);
+      PickPlaceReport report;
+      out = execute_pick_place(world, params[static_cast<size_t>(index_)], options, pp, &log,
+                               &report);
+      extra["grasp"] = report.grasp ? nlohmann::json(report.grasp->label) : nlohmann::json();
+      extra["grasps_tried"] = report.grasps_tried;
+      extra["grip_width_m"] = report.grip_width;
+      std::printf("grasp          %s (%d tried), grip %.1f mm\n",
+                  report.grasp ? report.grasp->label.c_str() : "none", report.grasps_tried,
+                  1e3 * report.grip_width);
+    }
+    std::printf("skill          %s  %s\n", skill_.c_str(), label.c_str());
     std::printf("status         %s  %s\n", to_string(out.status), out.message.c_str());
     std::printf("start          %s\n", format_pose(out.start_pose).c_str());
     std::printf("subgoal        %s\n", format_pose(out.subgoal).c_str());
@@ -70,34 +90,43 @@ class ExecuteCommand : public Command {
     std::printf("faults         %s\n", faults.empty() ? "none" : faults.c_str());
     std::printf("preconditions  %s\n", out.preconditions_satisfied ? "satisfied" : "not satisfied");
     std::printf(
-        "time           %.2f s simulated, %.2f s wall, %ld syntheses (%ld failed, %.1f ms each)\n",
-        out.sim_time_s, out.wall_time_s, out.syntheses, out.synthesis_failures,
+        "time           %.2f s simulated, %.2f s wall, %.2f s CPU, %ld syntheses (%ld failed, "
+        "%.1f ms each)\n",
+        out.sim_time_s, out.wall_time_s, out.cpu_time_s, out.syntheses, out.synthesis_failures,
         out.syntheses ? 1e3 * out.synthesis_time_s / out.syntheses : 0.0);
     if (!log_.empty()) write_text_file(log_, log.to_csv());
     if (!common.json_path.empty()) {
-      write_json_file(common.json_path, {{"skill", "hfvc"},
-                                         {"label", params[static_cast<size_t>(index_)].label},
-                                         {"status", to_string(out.status)},
-                                         {"message", out.message},
-                                         {"preconditions_satisfied", out.preconditions_satisfied},
-                                         {"reached_pose", pose_to_json(out.reached_pose)},
-                                         {"start_pose", pose_to_json(out.start_pose)},
-                                         {"subgoal", pose_to_json(out.subgoal)},
-                                         {"add_to_subgoal_m", out.add_to_subgoal},
-                                         {"up_axis_angle_rad", out.up_axis_angle},
-                                         {"faults", jf},
-                                         {"sim_time_s", out.sim_time_s},
-                                         {"wall_time_s", out.wall_time_s},
-                                         {"cpu_time_s", out.cpu_time_s},
-                                         {"syntheses", out.syntheses},
-                                         {"synthesis_failures", out.synthesis_failures},
-                                         {"synthesis_time_s", out.synthesis_time_s},
-                                         {"hfvc_solver", options.hfvc.solver}});
+      nlohmann::json j = {{"skill", skill_},
+                          {"label", label},
+                          {"status", to_string(out.status)},
+                          {"message", out.message},
+                          {"preconditions_satisfied", out.preconditions_satisfied},
+                          {"reached_pose", pose_to_json(out.reached_pose)},
+                          {"start_pose", pose_to_json(out.start_pose)},
+                          {"subgoal", pose_to_json(out.subgoal)},
+                          {"add_to_subgoal_m", out.add_to_subgoal},
+                          {"up_axis_angle_rad", out.up_axis_angle},
+                          {"faults", jf},
+                          {"sim_time_s", out.sim_time_s},
+                          {"wall_time_s", out.wall_time_s},
+                          {"cpu_time_s", out.cpu_time_s},
+                          {"syntheses", out.syntheses},
+                          {"synthesis_failures", out.synthesis_failures},
+                          {"synthesis_time_s", out.synthesis_time_s}};
+      j.update(extra);
+      write_json_file(common.json_path, j);
     }
     return out.preconditions_satisfied ? kExitOk : kExitTaskFailed;
   }
 
  private:
+  void check_index(size_t count) const {
+    if (index_ < 0 || index_ >= static_cast<int>(count))
+      throw InputError(params_, 0, 0, "--param",
+                       "index out of range (the file has " + std::to_string(count) +
+                           " parameters)");
+  }
+
   std::string path_, skill_, params_, log_, png_;
   int index_ = 0, period_ = 1;
   double noise_p_ = 0, noise_r_ = 0;

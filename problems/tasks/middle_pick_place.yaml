@@ -14,4 +14,9 @@ goal:
   position: [0.0, -0.15]
   yaw_deg: 30
   stable_pose: z-
+robot:
+  # 0.10 m higher than the default: the long fingers put a straight-down hand's reach at the
+  # shelf's centre at TCP heights of ~0.15 m from the default base, too low to lift this box
+  # over its own height (docs/sim.md, pick-and-place).
+  base_position: [-0.60, 0.0, -0.30]
 seed: 3

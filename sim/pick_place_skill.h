@@ -1,0 +1,79 @@
+#pragma once
+// Execution of one pick-and-place parameter (issue 6, item 6): an antipodal grasp of the object
+// (sim/grasp.h) and a placement pose. The whole motion is planned before the arm moves — Ceres
+// IK (bounded, several seeds) and collision checks for every 1 cm waypoint of: entry through
+// the shelf's open front to a pre-grasp pose off the grasp along its approach axis, the straight
+// descent to the grasp, the lift, the transfer to above the placement, the descent to it and
+// the retreat — so a parameter that cannot be executed is reported as no_approach without
+// touching anything. Then: joint-space tracking of those waypoints, the fingers closed slowly
+// in position mode until both pads touch and then squeezed under force control
+// (SkillOptions::grasp_force per finger), lift, move, lower to SkillOptions::place_clearance
+// above the placement, open, retreat, settle, read the outcome (sim/outcome.h).
+//
+// The object is held only by friction between the finger pads and the object (Bullet contacts,
+// finger friction WorldOptions::finger_friction): there is no weld or fixed constraint. A slip
+// is detected as object_lost: the object's pose relative to the hand drifts, the fingers close
+// past the grasp width, or a pad loses contact.
+#include <optional>
+#include <string>
+
+#include "geometry/pose.h"
+#include "sim/grasp.h"
+#include "sim/outcome.h"
+#include "sim/skill_options.h"
+#include "sim/world.h"
+
+namespace shelfplan {
+
+// One parameter = grasp + placement (the parameter file format is in docs/sim.md).
+struct PickPlaceParameter {
+  std::string label;
+  // Object-frame grasp; empty = try antipodal_grasps() in order of preference (from above, then
+  // from the front) and take the first one whose whole motion plans.
+  std::optional<Grasp> grasp;
+  Pose placement = Pose::Identity();  // world pose of the object once placed (a stable pose)
+};
+
+struct PickPlaceOptions {
+  // Pre-grasp: the fingertips this far before the surface they will pass, on the approach
+  // axis. Kept small because the long fingers put top grasps near the arm's reach (measured:
+  // hand straight down at the shelf's centre reaches TCP heights up to ~0.15 m).
+  double pregrasp_clearance = 0.015;  // m
+  double carry_speed = 0.05;          // m/s of the TCP on the descent, lift, transfer, retreat
+  double close_speed = 0.05;          // m/s per finger while closing in position mode
+  double close_timeout = 1.5;         // s to get both pads on the object
+  double contact_force = 0.5;         // N on a pad = that pad touches
+  double squeeze_time = 0.25;         // s under force control before lifting (force build-up)
+  double release_time = 0.3;          // s with the fingers opening before the retreat
+  // Object lost: its pose relative to the TCP drifts from the grasped one by more than this,
+  // or the fingers close this much past the grasp width, or a pad loses contact for longer
+  // than lost_contact_time.
+  double lost_position = 0.02;           // m
+  double lost_rotation = 0.35;           // rad
+  double lost_closing = 0.01;            // m
+  double lost_contact_time = 0.05;       // s
+  double carried_object_margin = 0.005;  // m, carried object to the shelf walls (planning)
+  double max_joint_jump = 0.2;           // rad between neighbouring 1 cm waypoints (IK continuity)
+  double time_limit = 30;                // s of simulated time for the whole skill
+  GraspOptions grasps;                   // max_width is taken from SkillOptions::max_grasp_width
+};
+
+// What the skill chose, for reports.
+struct PickPlaceReport {
+  std::optional<Grasp> grasp;  // the grasp that was executed (planned)
+  int grasps_tried = 0;        // candidates planned until one worked
+  double grip_width = 0;       // m, finger opening measured after the squeeze
+};
+
+// Runs in `world` from its current state. `log` and `report` may be null.
+Outcome execute_pick_place(World& world, const PickPlaceParameter& parameter,
+                           const SkillOptions& options, const PickPlaceOptions& pp = {},
+                           ExecutionLog* log = nullptr, PickPlaceReport* report = nullptr);
+
+// Candidate grasps for the object at `object_pose` placed at `placement`, most preferred first:
+// hand axis from above (world -z) or from the open front (+x) at both poses; grasps that would
+// come from below or from behind the back wall at either pose are dropped.
+std::vector<Grasp> ranked_grasps(const Primitive& primitive, const Pose& object_pose,
+                                 const Pose& placement, const GraspOptions& options);
+
+}  // namespace shelfplan

@@ -1,0 +1,230 @@
+// Antipodal grasp generation (sim/grasp.h), pick-and-place parameter files and an execution end
+// to end (sim/pick_place_skill.h).
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cstdio>
+#include <fstream>
+
+#include "geometry/input_error.h"
+#include "geometry/scene.h"
+#include "sim/grasp.h"
+#include "sim/pick_place_skill.h"
+#include "sim/skill_parameters.h"
+
+namespace shelfplan {
+namespace {
+
+// The pads are antipodal when both contact points (TCP +/- width/2 along the closing axis) lie
+// on the object's surface with outward normals along -/+ the closing axis.
+void expect_proper_frame(const Grasp& g) {
+  const Eigen::Matrix3d R = g.object_T_tcp.linear();
+  EXPECT_NEAR((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 0, 1e-12) << g.label;
+  EXPECT_NEAR(R.determinant(), 1, 1e-12) << g.label;
+  EXPECT_NEAR((R.col(2) - g.approach).norm(), 0, 1e-12) << g.label;
+  EXPECT_NEAR((R.col(1) - g.closing).norm(), 0, 1e-12) << g.label;
+}
+
+TEST(Grasp, CuboidPairsOnlyTheFacesThatFitTheHand) {
+  // Sugar box scaled to 0.8 in z: only the 38 mm pair fits the 75 mm hand.
+  const Primitive box = Primitive::cuboid(0.038, 0.089, 0.14);
+  GraspOptions normals_only;
+  normals_only.cuboid_approach_step = M_PI / 2;
+  EXPECT_EQ(antipodal_grasps(box, normals_only).size(), 8u);  // -y, +y, -z, +z; two rolls
+  const std::vector<Grasp> grasps = antipodal_grasps(box);
+  ASSERT_EQ(grasps.size(), 24u);  // every 30 deg around x; two rolls
+  int along_normals = 0;
+  for (const Grasp& g : grasps) {
+    expect_proper_frame(g);
+    EXPECT_NEAR(std::abs(g.closing.x()), 1, 1e-12) << g.label;
+    EXPECT_NEAR(g.approach.x(), 0, 1e-12) << g.label;
+    EXPECT_DOUBLE_EQ(g.width, 0.038);
+    // Both contact points on the two x faces, inside them.
+    const Eigen::Vector3d p = g.object_T_tcp.translation();
+    for (double s : {-1.0, 1.0}) {
+      const Eigen::Vector3d c = p + s * 0.5 * g.width * g.closing;
+      EXPECT_NEAR(std::abs(c.x()), 0.019, 1e-12) << g.label;
+      EXPECT_LT(std::abs(c.y()), 0.0445) << g.label;
+      EXPECT_LT(std::abs(c.z()), 0.07) << g.label;
+    }
+    EXPECT_GT(g.depth, 0.002);
+    // Along a face normal the tips are `depth` past that face.
+    const double half = box.support(g.approach);
+    if (std::abs(std::abs(g.approach.y()) - 1) < 1e-12 ||
+        std::abs(std::abs(g.approach.z()) - 1) < 1e-12) {
+      ++along_normals;
+      EXPECT_NEAR(p.dot(g.approach), -half + g.depth, 1e-12) << g.label;
+    }
+  }
+  EXPECT_EQ(along_normals, 8);
+}
+
+TEST(Grasp, CylinderGraspsGoAcrossTheDiameter) {
+  const Primitive can = Primitive::cylinder(0.033, 0.101);  // tomato soup can
+  GraspOptions o;
+  o.cylinder_axial_angles = 4;
+  o.cylinder_side_angles = 6;
+  const std::vector<Grasp> grasps = antipodal_grasps(can, o);
+  // Axial: 2 approaches x 4 closing angles x 2 rolls; side: 6 approaches x 2 rolls. The height
+  // (101 mm) does not fit.
+  ASSERT_EQ(grasps.size(), 2u * 4 * 2 + 6 * 2);
+  for (const Grasp& g : grasps) {
+    expect_proper_frame(g);
+    EXPECT_NEAR(g.closing.z(), 0, 1e-12) << g.label;
+    EXPECT_DOUBLE_EQ(g.width, 0.066);
+    const Eigen::Vector3d p = g.object_T_tcp.translation();
+    // The pads touch the side where the chord through the axis along the closing direction
+    // meets it: that chord must lie on the pads, i.e. the TCP is on the plane through the axis
+    // spanned by the approach, and the tips are past the axis (side) or on it (axial).
+    const Eigen::Vector3d off_plane = p - p.dot(g.approach) * g.approach;
+    EXPECT_NEAR(off_plane.head<2>().norm(), 0, 1e-12) << g.label;
+    if (std::abs(g.approach.z()) < 1e-9) {
+      EXPECT_GT(p.dot(g.approach), 0) << "side grasp tips must pass the axis: " << g.label;
+      EXPECT_LT(p.dot(g.approach), 0.12 - 0.033) << g.label;
+    } else {
+      EXPECT_NEAR(p.head<2>().norm(), 0, 1e-12) << g.label;
+    }
+  }
+}
+
+TEST(Grasp, ShortCylinderAlsoGraspsAcrossItsHeight) {
+  const Primitive tuna = Primitive::cylinder(0.0425, 0.033);  // 85 mm diameter: too wide
+  GraspOptions o;
+  o.cylinder_side_angles = 4;
+  const std::vector<Grasp> grasps = antipodal_grasps(tuna, o);
+  ASSERT_EQ(grasps.size(), 8u);
+  for (const Grasp& g : grasps) {
+    EXPECT_NEAR(std::abs(g.closing.z()), 1, 1e-12);
+    EXPECT_DOUBLE_EQ(g.width, 0.033);
+  }
+}
+
+TEST(Grasp, TooWideObjectsHaveNone) {
+  EXPECT_TRUE(antipodal_grasps(Primitive::cylinder(0.051, 0.139)).empty());  // master chef can
+  EXPECT_TRUE(antipodal_grasps(Primitive::cuboid(0.08, 0.1, 0.2)).empty());
+}
+
+TEST(Grasp, MakeGraspRejectsWhatIsNotAntipodal) {
+  const Primitive box = Primitive::cuboid(0.038, 0.089, 0.14);
+  Grasp g;
+  std::string why;
+  EXPECT_FALSE(make_grasp(box, {0, 0, -1}, {1, 0, 0.2}, 0.03, 0, {}, &g, &why));
+  EXPECT_FALSE(make_grasp(box, {0, 0, -1}, {1, 1, 0}, 0.03, 0, {}, &g, &why));
+  EXPECT_NE(why.find("pair of cuboid faces"), std::string::npos) << why;
+  EXPECT_FALSE(make_grasp(box, {0, 0, -1}, {0, 1, 0}, 0.03, 0, {}, &g, &why));  // 89 mm
+  EXPECT_NE(why.find("exceeds"), std::string::npos) << why;
+  EXPECT_FALSE(make_grasp(box, {0, 0, -1}, {1, 0, 0}, 0.03, 0.05, {}, &g, &why));  // off the box
+  ASSERT_TRUE(make_grasp(box, {0, 0, -1}, {1, 0, 0}, 0.03, 0.02, {}, &g, &why)) << why;
+  EXPECT_NEAR(g.object_T_tcp.translation().z(), 0.07 - 0.03, 1e-12);
+  EXPECT_NEAR(std::abs(g.object_T_tcp.translation().y()), 0.02, 1e-12);
+}
+
+TEST(Grasp, RankingPrefersFromAboveAndDropsFromBelow) {
+  const Primitive box = Primitive::cuboid(0.038, 0.089, 0.14);
+  const Pose start = Pose::Identity();
+  Pose place = Pose::Identity();
+  place.linear() = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const std::vector<Grasp> ranked = ranked_grasps(box, start, place, {});
+  ASSERT_FALSE(ranked.empty());
+  EXPECT_NEAR(ranked.front().approach.z(), -1, 1e-12);
+  for (const Grasp& g : ranked) EXPECT_LT(g.approach.z(), 0.5) << g.label;
+}
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+Shelf no_top_shelf() {
+  Shelf s;
+  s.type = "no_top";
+  s.walls = walls_of_type("no_top");
+  return s;
+}
+
+TEST(PickPlaceParameters, ReadsTheShippedFile) {
+  const Primitive box = Primitive::cuboid(0.038, 0.089, 0.14);
+  const auto params = load_pick_place_parameters(
+      SHELFPLAN_SOURCE_DIR "/problems/execute/middle_pick_place.yaml", box, no_top_shelf(), {});
+  ASSERT_EQ(params.size(), 4u);
+  ASSERT_TRUE(params[0].grasp.has_value());
+  EXPECT_NEAR(params[0].grasp->approach.z(), -1, 1e-12);
+  EXPECT_FALSE(params[1].grasp.has_value());
+  EXPECT_NEAR(params[0].placement.translation().y(), -0.15, 1e-12);
+  EXPECT_NEAR(params[0].placement.translation().z(), 0.07, 1e-12);  // resting on the floor
+}
+
+TEST(PickPlaceParameters, BadGraspsAndPlacementsAreInputErrors) {
+  const Primitive box = Primitive::cuboid(0.038, 0.089, 0.14);
+  const Shelf shelf = no_top_shelf();
+  const std::string wide = write_temp("pp_wide.yaml",
+                                      "pick_place:\n"
+                                      "  - grasp: {approach: [0, 0, -1], closing: [0, 1, 0]}\n"
+                                      "    placement: {position: [0, 0]}\n");
+  EXPECT_THROW(load_pick_place_parameters(wide, box, shelf, {}), InputError);
+  const std::string outside = write_temp("pp_out.yaml",
+                                         "pick_place:\n"
+                                         "  - placement: {position: [0.5, 0]}\n");
+  EXPECT_THROW(load_pick_place_parameters(outside, box, shelf, {}), InputError);
+  const std::string index = write_temp("pp_index.yaml",
+                                       "pick_place:\n"
+                                       "  - grasp: {index: 24}\n"
+                                       "    placement: {position: [0, 0]}\n");
+  EXPECT_THROW(load_pick_place_parameters(index, box, shelf, {}), InputError);
+  const std::string typo = write_temp("pp_typo.yaml",
+                                      "pick_place:\n"
+                                      "  - placment: {position: [0, 0]}\n");
+  EXPECT_THROW(load_pick_place_parameters(typo, box, shelf, {}), InputError);
+}
+
+// problems/tasks/middle_pick_place.yaml without the engine: the sugar box (z scaled by 0.8)
+// standing in the middle of a shelf without a top, moved 20 cm to the right and turned 30 deg.
+// The robot base is 0.10 m higher than the default: from the default a straight-down hand
+// reaches TCP heights of only ~0.15 m at the shelf's centre, not enough to lift this box.
+WorldSpec middle_spec() {
+  WorldSpec spec;
+  spec.robot_base.translation() << -0.60, 0, -0.30;
+  spec.shelf = no_top_shelf();
+  spec.object.primitive = Primitive::cuboid(0.038, 0.089, 0.14);
+  spec.object.mass = 0.514 * 0.8;
+  spec.object.friction = 0.5;
+  spec.object_pose = placement_pose(spec.object.primitive, Placement{{0.0, 0.05}, 0.0, "z-"});
+  return spec;
+}
+
+TEST(PickPlaceSkill, MovesAnObjectPlacedInTheMiddle) {
+  World world(middle_spec());
+  PickPlaceParameter p;
+  p.label = "from-above";
+  p.placement =
+      placement_pose(world.spec().object.primitive, Placement{{0.0, -0.15}, M_PI / 6, "z-"});
+  PickPlaceReport report;
+  const Outcome out = execute_pick_place(world, p, SkillOptions{}, {}, nullptr, &report);
+  EXPECT_EQ(out.status, ExecutionStatus::kCompleted) << out.message;
+  EXPECT_TRUE(out.faults.empty()) << out.message;
+  ASSERT_TRUE(report.grasp.has_value());
+  EXPECT_NEAR(report.grip_width, 0.038, 0.003);
+  const double moved = (out.reached_pose.translation() - out.start_pose.translation()).norm();
+  EXPECT_GT(moved, 0.15);
+  EXPECT_LT(out.add_to_subgoal, 0.02) << "reached " << out.reached_pose.translation().transpose();
+  EXPECT_TRUE(out.preconditions_satisfied);
+}
+
+TEST(PickPlaceSkill, InfeasibleGraspIsNoApproachAndTouchesNothing) {
+  World world(middle_spec());
+  const WorldState before = world.save();
+  PickPlaceParameter p;
+  Grasp from_below;
+  ASSERT_TRUE(make_grasp(world.spec().object.primitive, {0, 0, 1}, {1, 0, 0}, 0.03, 0, {},
+                         &from_below, nullptr));
+  p.grasp = from_below;  // the hand would have to be under the shelf floor
+  p.placement = placement_pose(world.spec().object.primitive, Placement{{0.0, -0.15}, 0.0, "z-"});
+  const Outcome out = execute_pick_place(world, p, SkillOptions{});
+  EXPECT_EQ(out.status, ExecutionStatus::kNoApproach) << out.message;
+  EXPECT_FALSE(out.preconditions_satisfied);
+  EXPECT_TRUE(world.save() == before);
+}
+
+}  // namespace
+}  // namespace shelfplan
