@@ -41,11 +41,18 @@ bool clip_torques(const RobotModel& model, Eigen::VectorXd* tau) {
 
 void apply_finger_command(const FingerCommand& f, const Eigen::VectorXd& q,
                           const Eigen::VectorXd& qd, int first, int count, Eigen::VectorXd* tau) {
-  for (int k = first; k < first + count && k < q.size(); ++k) {
+  const int end = std::min<int>(first + count, static_cast<int>(q.size()));
+  double mean = 0, mean_d = 0;
+  for (int k = first; k < end; ++k) {
+    mean += q[k] / (end - first);
+    mean_d += qd[k] / (end - first);
+  }
+  for (int k = first; k < end; ++k) {
     if (f.mode == FingerCommand::Mode::kPosition)
       (*tau)[k] += f.stiffness * (f.position - q[k]) - f.damping * qd[k];
-    else
-      (*tau)[k] += -f.force - f.damping * qd[k];  // q grows when opening: close = negative
+    else  // q grows when opening: close = negative
+      (*tau)[k] += -f.force - f.damping * qd[k] - f.coupling_stiffness * (q[k] - mean) -
+                   f.coupling_damping * (qd[k] - mean_d);
   }
 }
 
@@ -144,16 +151,16 @@ Eigen::VectorXd JointController::torques(const Eigen::VectorXd& q, const Eigen::
                                          const Eigen::VectorXd& qd_des,
                                          const Eigen::VectorXd& qdd_des, bool* saturated) {
   const int n = model_.num_dofs();
-  const Eigen::MatrixXd M = model_.mass_matrix(base_, q);
   const double w = options_.bandwidth;
-  Eigen::VectorXd qdd = Eigen::VectorXd::Zero(n);
-  qdd.head(arm_dofs_) = qdd_des.head(arm_dofs_);
-  Eigen::VectorXd tau = model_.inverse_dynamics(base_, q, qd, qdd, Eigen::Vector3d(0, 0, -9.81));
   // Feedback through the full arm inertia (computed torque): per-joint gains from the diagonal
   // alone go unstable where joints 1 and 3 nearly align (small q2), which top grasps reach.
-  const Eigen::VectorXd e = q_des.head(arm_dofs_) - q.head(arm_dofs_);
-  const Eigen::VectorXd ed = qd_des.head(arm_dofs_) - qd.head(arm_dofs_);
-  tau.head(arm_dofs_) += M.topLeftCorner(arm_dofs_, arm_dofs_) * (w * w * e + 2.0 * w * ed);
+  // ID is linear in qdd, so ID(q, qd, qdd_d + w^2 e + 2 w e') = ID(q, qd, qdd_d) + M (...): one
+  // Newton-Euler pass instead of building M column by column (14 % of bench-sim's CPU).
+  Eigen::VectorXd qdd = Eigen::VectorXd::Zero(n);
+  qdd.head(arm_dofs_) = qdd_des.head(arm_dofs_) +
+                        w * w * (q_des.head(arm_dofs_) - q.head(arm_dofs_)) +
+                        2.0 * w * (qd_des.head(arm_dofs_) - qd.head(arm_dofs_));
+  Eigen::VectorXd tau = model_.inverse_dynamics(base_, q, qd, qdd, Eigen::Vector3d(0, 0, -9.81));
   apply_finger_command(fingers_, q, qd, arm_dofs_, n - arm_dofs_, &tau);
   const bool sat = clip_torques(model_, &tau);
   if (saturated) *saturated = sat;

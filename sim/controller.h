@@ -63,6 +63,11 @@ struct FingerCommand {
   double position = 0;                  // m per finger (0 closed, 0.04 open)
   double force = 20;                    // N per finger, closing
   double stiffness = 300, damping = 8;  // position mode, per finger (N/m, N s/m)
+  // Force mode: the Panda's fingers are coupled mechanically (one motor); two independently
+  // force-controlled fingers would let a held object float along the closing axis (measured:
+  // 8 mm drift in 5 s of carrying). A stiff spring on their difference couples them without
+  // changing the squeeze.
+  double coupling_stiffness = 1000, coupling_damping = 10;  // N/m, N s/m on (q_k - mean)
 };
 
 class CartesianController {

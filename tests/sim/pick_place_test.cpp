@@ -207,8 +207,24 @@ TEST(PickPlaceSkill, MovesAnObjectPlacedInTheMiddle) {
   EXPECT_NEAR(report.grip_width, 0.038, 0.003);
   const double moved = (out.reached_pose.translation() - out.start_pose.translation()).norm();
   EXPECT_GT(moved, 0.15);
-  EXPECT_LT(out.add_to_subgoal, 0.02) << "reached " << out.reached_pose.translation().transpose();
+  EXPECT_LT(out.add_to_subgoal, 0.01) << "reached " << out.reached_pose.translation().transpose();
   EXPECT_TRUE(out.preconditions_satisfied);
+}
+
+TEST(PickPlaceSkill, SlipperyPadsLoseTheObject) {
+  // Friction alone holds the object: with pads of friction 0.05 the 20 N squeeze per finger
+  // holds 2 N, less than the box's 4 N weight, so it slides out on the lift.
+  WorldOptions slippery;
+  slippery.finger_friction = 0.05;
+  World world(middle_spec(), slippery);
+  PickPlaceParameter p;
+  p.placement =
+      placement_pose(world.spec().object.primitive, Placement{{0.0, -0.15}, M_PI / 6, "z-"});
+  const Outcome out = execute_pick_place(world, p, SkillOptions{});
+  EXPECT_EQ(out.status, ExecutionStatus::kFault) << out.message;
+  EXPECT_TRUE(out.has_fault(Fault::kObjectLost)) << out.message;
+  EXPECT_NE(out.message.find("lift"), std::string::npos) << out.message;
+  EXPECT_FALSE(out.preconditions_satisfied);
 }
 
 TEST(PickPlaceSkill, InfeasibleGraspIsNoApproachAndTouchesNothing) {
