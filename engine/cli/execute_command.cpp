@@ -67,6 +67,7 @@ class ExecuteCommand : public Command {
       PickPlaceReport report;
       out = execute_pick_place(world, params[static_cast<size_t>(index_)], options, pp, &log,
                                &report);
+      extra["hfvc_solver"] = nullptr;  // the hfvc path's keys, all of them
       extra["grasp"] = report.grasp ? nlohmann::json(report.grasp->label) : nlohmann::json();
       extra["grasps_tried"] = report.grasps_tried;
       extra["grip_width_m"] = report.grip_width;
