@@ -211,6 +211,24 @@ TEST(PickPlaceSkill, MovesAnObjectPlacedInTheMiddle) {
   EXPECT_TRUE(out.preconditions_satisfied);
 }
 
+TEST(PickPlaceSkill, PicksACylinderAcrossItsDiameter) {
+  // A tomato soup can standing in the middle; from the default base (it is lower than the box).
+  WorldSpec spec = middle_spec();
+  spec.robot_base.translation() << -0.60, 0, -0.40;
+  spec.object.primitive = Primitive::cylinder(0.033, 0.101);
+  spec.object.mass = 0.349;
+  spec.object_pose = placement_pose(spec.object.primitive, Placement{{0.0, 0.05}, 0.0, "z-"});
+  World world(spec);
+  PickPlaceParameter p;
+  p.placement = placement_pose(spec.object.primitive, Placement{{-0.05, 0.15}, 0.0, "z-"});
+  PickPlaceReport report;
+  const Outcome out = execute_pick_place(world, p, SkillOptions{}, {}, nullptr, &report);
+  EXPECT_EQ(out.status, ExecutionStatus::kCompleted) << out.message;
+  EXPECT_NEAR(report.grip_width, 0.066, 0.003);
+  EXPECT_LT(out.add_to_subgoal, 0.01);
+  EXPECT_TRUE(out.preconditions_satisfied);
+}
+
 TEST(PickPlaceSkill, SlipperyPadsLoseTheObject) {
   // Friction alone holds the object: with pads of friction 0.05 the 20 N squeeze per finger
   // holds 2 N, less than the box's 4 N weight, so it slides out on the lift.
