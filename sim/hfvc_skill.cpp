@@ -185,6 +185,14 @@ Outcome execute_hfvc(World& world, const HfvcParameter& p, const SkillOptions& o
         hand = hand_command_from_hfvc(cmd, world.tcp_pose());
         failing_since = -1;
       } else {
+        // Next to the subgoal the remaining error is mostly sideways or noise, which the
+        // contact mode often cannot produce: that is arrival, not a fault.
+        if ((est.translation() - p.subgoal.translation()).norm() < o.arrived_position &&
+            rotation_angle(est.linear().transpose() * p.subgoal.linear()) < o.arrived_rotation) {
+          out.status = ExecutionStatus::kCompleted;
+          out.message = "HFVC at the subgoal (synthesis: " + cmd.message + ")";
+          return done();
+        }
         ++out.synthesis_failures;
         hand = HandCommand::hold();
         if (failing_since < 0) failing_since = world.time();

@@ -11,9 +11,10 @@ namespace {
 double cpu_now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 }  // namespace
 
-SimBenchResult run_sim_bench(int executions, const SkillOptions& options) {
+SimBenchResult run_sim_bench(int executions, const SkillOptions& options,
+                             const WorldOptions& world_options) {
   const WorldSpec spec = push_box_world_spec();
-  World world(spec);
+  World world(spec, world_options);
   SimBenchResult r;
   r.solver = options.hfvc.solver.empty() ? "ipopt" : options.hfvc.solver;
   // Bare stepping.
@@ -29,13 +30,18 @@ SimBenchResult run_sim_bench(int executions, const SkillOptions& options) {
     }
     r.step_us = 1e6 * (cpu_now() - c0) / n;
   }
-  World fresh(spec);
+  World fresh(spec, world_options);
   const WorldState start = fresh.save();
-  double hfvc_sim = 0, hfvc_cpu = 0, synth = 0;
+  double hfvc_sim = 0, hfvc_cpu = 0, synth = 0, restore_cpu = 0;
   long syntheses = 0;
   for (int i = 0; i < executions; ++i) {
+    const double r0 = cpu_now();
     fresh.restore(start);
-    const HfvcParameter p = front_push_parameter(spec, 0.04 + 0.01 * (i % 3), 0.01 * ((i % 5) - 2));
+    restore_cpu += cpu_now() - r0;
+    // 4-6 cm straight in. Subgoals off to the side (the old bench's up to 2 cm) make the force
+    // QP infeasible once the remaining error turns sideways, so those timed mostly the 0.2 s to
+    // the synthesis fault instead of a whole push.
+    const HfvcParameter p = front_push_parameter(spec, 0.04 + 0.01 * (i % 3));
     const Outcome o = execute_hfvc(fresh, p, options);
     r.executions++;
     r.sim_time_s += o.sim_time_s;
@@ -52,6 +58,9 @@ SimBenchResult run_sim_bench(int executions, const SkillOptions& options) {
   }
   r.realtime_factor = r.cpu_time_s > 0 ? r.sim_time_s / r.cpu_time_s : 0;
   r.executions_per_cpu_s = r.cpu_time_s > 0 ? r.executions / r.cpu_time_s : 0;
+  r.restore_ms = r.executions > 0 ? 1e3 * restore_cpu / r.executions : 0;
+  r.executions_per_cpu_s_with_restore =
+      r.cpu_time_s + restore_cpu > 0 ? r.executions / (r.cpu_time_s + restore_cpu) : 0;
   r.hfvc_phase_realtime_factor = hfvc_cpu > 0 ? hfvc_sim / hfvc_cpu : 0;
   r.synthesis_ms = syntheses > 0 ? 1e3 * synth / static_cast<double>(syntheses) : 0;
   return r;

@@ -37,6 +37,10 @@ struct SkillOptions {
   // stick (top slides) keeps a margin against the controller's tracking errors.
   double hand_friction_factor = 0.5;
   double synthesis_failure_time = 0.2;  // s of consecutive failed syntheses = fault
+  // A failed synthesis this close to the subgoal (position and rotation) ends the skill as
+  // completed instead.
+  double arrived_position = 0.01;              // m
+  double arrived_rotation = 5.0 * M_PI / 180;  // rad
   // After the skill.
   double retreat_distance = 0.02;  // m back along the approach
   double settle_time = 0.3;        // s with the hand away before the reached pose is read

@@ -186,6 +186,7 @@ struct World::Impl {
     info.m_numIterations = opt.solver_iterations;
     info.m_erp = opt.erp;
     info.m_erp2 = opt.erp;
+    info.m_leastSquaresResidualThreshold = opt.solver_residual_threshold;
     info.m_solverMode = SOLVER_USE_WARMSTARTING | SOLVER_SIMD | SOLVER_USE_2_FRICTION_DIRECTIONS;
 
     // Shelf slabs: static boxes.

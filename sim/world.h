@@ -27,6 +27,10 @@ struct WorldOptions {
   // Sequential-impulse iterations per step. 10 (Bullet's default) lets a pushed box jitter and
   // creep; docs/sim.md has the measurement behind this value.
   int solver_iterations = 50;
+  // Stop the iterations early once the solver's least-squares residual is below this (0 =
+  // always all of them). Off: 1e-12 made bench-sim ~15 % faster but 2 of its 5 front pushes
+  // then missed the preconditions that all 5 meet with full iterations (docs/sim.md).
+  double solver_residual_threshold = 0;
   double erp = 0.2;                 // contact position correction
   double collision_margin = 0.001;  // m, convex margin of boxes and cylinders
   // Friction coefficients by contact pair (the object-shelf value is ObjectSpec::friction).

@@ -2,12 +2,14 @@
 // parameter in the Bullet world built from the task's start state and prints the outcome
 // (docs/sim.md). Both skills write the same JSON keys; each adds a few of its own.
 #include <cstdio>
+#include <filesystem>
 
 #include "engine/cli/command.h"
 #include "engine/cli/output.h"
 #include "engine/task_problem.h"
 #include "engine/task_world.h"
 #include "geometry/input_error.h"
+#include "sim/frame_renderer.h"
 #include "sim/hfvc_skill.h"
 #include "sim/pick_place_skill.h"
 #include "sim/skill_parameters.h"
@@ -25,16 +27,22 @@ class ExecuteCommand : public Command {
     app.add_option("--param", index_, "Index of the parameter in --params")->required();
     app.add_option("--params", params_, "Skill parameter file (docs/sim.md)")->required();
     app.add_option("--log", log_, "CSV time series of poses, forces, torques");
-    app.add_option("--png", png_, "Directory for PNG frames (not built yet)");
+    app.add_option("--png", png_,
+                   "Directory for PNG frames (frame_00000.png, ...: two shaded views, subgoal "
+                   "outline, contact force)");
+    app.add_option("--png-period", png_period_, "Simulated seconds between PNG frames")
+        ->check(CLI::Range(0.01, 10.0));
     app.add_option("--noise-position", noise_p_, "Pose-estimate noise std (m)");
     app.add_option("--noise-rotation", noise_r_, "Pose-estimate noise std (rad)");
     app.add_option("--synthesis-period", period_, "Control steps per HFVC re-synthesis");
   }
 
   int run(const CommonOptions& common) override {
-    if (!png_.empty())
-      throw InputError("", 0, 0, "--png",
-                       "PNG frames are not built yet (sim/ has no renderer hooked up)");
+    if (!png_.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(png_, ec);
+      if (ec) throw InputError(png_, 0, 0, "--png", "cannot create directory: " + ec.message());
+    }
     const TaskProblem task = load_task_problem(path_);
     const WorldSpec spec = task_world_spec(task);
     SkillOptions options;
@@ -43,7 +51,7 @@ class ExecuteCommand : public Command {
     options.pose_noise_rotation = noise_r_;
     options.noise_seed = common.seed_given ? common.seed : task.seed;
     options.synthesis_period = period_;
-    options.log_period = log_.empty() ? 0 : 10;
+    options.log_period = log_.empty() && png_.empty() ? 0 : 10;  // frames are drawn from the log
     World world(spec);
     ExecutionLog log;
     Outcome out;
@@ -96,6 +104,15 @@ class ExecuteCommand : public Command {
         out.sim_time_s, out.wall_time_s, out.cpu_time_s, out.syntheses, out.synthesis_failures,
         out.syntheses ? 1e3 * out.synthesis_time_s / out.syntheses : 0.0);
     if (!log_.empty()) write_text_file(log_, log.to_csv());
+    if (!png_.empty()) {
+      if (log.rows.empty()) log.rows.push_back(log_row_of(world, "end"));  // e.g. no approach
+      FrameOptions frames;
+      frames.period_s = png_period_;
+      const FrameWriteResult fr =
+          write_execution_frames(spec, world.model(), log, &out.subgoal, png_, frames);
+      if (!fr.status.ok) throw InputError(png_, 0, 0, "--png", fr.status.message);
+      std::printf("frames         %zu PNGs in %s\n", fr.files.size(), png_.c_str());
+    }
     if (!common.json_path.empty()) {
       nlohmann::json j = {{"skill", skill_},
                           {"label", label},
@@ -130,6 +147,7 @@ class ExecuteCommand : public Command {
 
   std::string path_, skill_, params_, log_, png_;
   int index_ = 0, period_ = 1;
+  double png_period_ = 0.05;
   double noise_p_ = 0, noise_r_ = 0;
 };
 

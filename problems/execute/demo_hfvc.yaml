@@ -3,6 +3,8 @@
 # Contact points and normals are in the object frame; subgoal_offset is applied to the task's
 # start pose (translation in world axes).
 hfvc:
+  # Currently no_approach: IK finds no collision-free hand pose 3 cm in front of this face of
+  # a box 1 mm from the wall (the collision checks reject every IK solution).
   - label: front-push                 # fingertips on the face towards the opening, push in
     contact: {point: [0.0, 0.0425, 0.0], normal: [0, 1, 0]}
     subgoal_offset: {position: [0.05, 0.0, 0.0]}
