@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The README's second command: install, build, run the whole suite with ctest.
 # SHELFPLAN_SANITIZE_TESTS=1 also builds the unit tests with ASan + UBSan (build-asan/) and runs
-# the geometry, optim and engine suites there. It is off by default: it doubles the build time,
-# and it has not yet been timed on an idle 2-core machine within CI's budget.
+# the geometry, optim and engine suites there. It is off by default: its build alone took 1689
+# CPU-seconds for the geometry and optim suites (README), beyond CI's ~20-minute budget.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/build.sh"
