@@ -18,43 +18,12 @@
 
 #include "optim/qp_file.h"
 #include "optim/solver_registry.h"
+#include "tests/optim/hfvc_like_qp.h"
 
 namespace shelfplan {
 namespace {
 
-QuadraticProgram hfvc_like_qp(int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> g(0.0, 1.0);
-  std::uniform_real_distribution<double> u01(0.0, 1.0);
-  auto randn = [&](int r, int c) {
-    Eigen::MatrixXd m(r, c);
-    for (int i = 0; i < r; ++i)
-      for (int j = 0; j < c; ++j) m(i, j) = g(rng);
-    return m;
-  };
-  QpData d;
-  d.name = "hfvc_like_" + std::to_string(n);
-  const Eigen::MatrixXd M = randn(n, n);
-  d.P = 1e-3 * Eigen::MatrixXd::Identity(n, n) + M.transpose() * M / n;
-  const Eigen::VectorXd target = randn(n, 1);
-  d.q = -d.P * target;  // pulls towards an infeasible target, so constraints become active
-  const int me = std::max(1, n / 4), mi = n / 2;
-  const Eigen::VectorXd x0 = randn(n, 1).cwiseAbs();  // a feasible point
-  d.A.resize(me + mi, n);
-  d.l.resize(me + mi);
-  d.u.resize(me + mi);
-  d.A.topRows(me) = randn(me, n);
-  d.l.head(me) = d.u.head(me) = d.A.topRows(me) * x0;
-  d.A.bottomRows(mi) = randn(mi, n);
-  for (int i = 0; i < mi; ++i) {
-    d.u(me + i) = d.A.row(me + i).dot(x0) + 0.1 * u01(rng);
-    d.l(me + i) = -kInf;
-  }
-  d.lb = Eigen::VectorXd::Constant(n, -kInf);
-  d.ub = Eigen::VectorXd::Constant(n, kInf);
-  for (int j = 0; j < n; j += 3) d.lb(j) = 0;
-  return QuadraticProgram(d);
-}
+using testing::hfvc_like_qp;
 
 void BM_Solve(benchmark::State& state, const Solver* solver, int n) {
   const QuadraticProgram qp = hfvc_like_qp(n, 1234 + n);
