@@ -100,9 +100,9 @@ class ExecuteCommand : public Command {
     std::printf("preconditions  %s\n", out.preconditions_satisfied ? "satisfied" : "not satisfied");
     std::printf(
         "time           %.2f s simulated, %.2f s wall, %.2f s CPU, %ld syntheses (%ld failed, "
-        "%.1f ms each)\n",
+        "%.1f us each)\n",
         out.sim_time_s, out.wall_time_s, out.cpu_time_s, out.syntheses, out.synthesis_failures,
-        out.syntheses ? 1e3 * out.synthesis_time_s / out.syntheses : 0.0);
+        out.syntheses ? 1e6 * out.synthesis_time_s / out.syntheses : 0.0);
     if (!log_.empty()) write_text_file(log_, log.to_csv());
     if (!png_.empty()) {
       if (log.rows.empty()) log.rows.push_back(log_row_of(world, "end"));  // e.g. no approach
