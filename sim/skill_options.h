@@ -2,6 +2,7 @@
 // Options shared by the skill executions (HFVC, pick-and-place) and the execution log.
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,8 @@
 #include "sim/outcome.h"
 
 namespace shelfplan {
+
+class World;
 
 struct SkillOptions {
   // Free motion.
@@ -54,10 +57,16 @@ struct SkillOptions {
   double shelf_depth_limit = 0.003;      // m penetration robot-shelf
   double joint_limit_margin = 0.005;     // rad
   double torque_saturation_time = 0.02;  // s of clipped torques in a row
-  // Pose estimate fed to HFVC synthesis: ground truth plus Gaussian noise.
+  // Pose estimate fed to HFVC synthesis: ground truth plus Gaussian noise, unless the caller
+  // gives `pose_estimator` (e.g. perception on rendered views), which then replaces both. It is
+  // called at most every `pose_estimator_period` s of simulated time (0 = at every synthesis;
+  // perception costs ~45 ms, so callers pick a period) and its last answer is used in between,
+  // as a real system acts on a stale estimate.
   double pose_noise_position = 0;  // m, per axis
   double pose_noise_rotation = 0;  // rad, per axis
   uint64_t noise_seed = 0;
+  std::function<Pose(const World&)> pose_estimator;
+  double pose_estimator_period = 0;  // s
   // Logging (CSV time series) every `log_period` steps; 0 = no log.
   int log_period = 0;
 

@@ -277,6 +277,15 @@ std::optional<ApproachPlan> SkillRunner::plan_approach(const std::vector<Pose>& 
 }
 
 Pose SkillRunner::estimate_object_pose() {
+  if (options_.pose_estimator) {
+    const double t = world_.time();
+    if (last_estimate_time_ < 0 || t - last_estimate_time_ >= options_.pose_estimator_period) {
+      last_estimate_ = options_.pose_estimator(world_);
+      last_estimate_time_ = t;
+      ++estimator_calls_;
+    }
+    return last_estimate_;
+  }
   Pose T = world_.object_pose();
   if (options_.pose_noise_position <= 0 && options_.pose_noise_rotation <= 0) return T;
   std::mt19937_64 rng(noise_state_++);

@@ -60,8 +60,10 @@ class SkillRunner {
   // Called after every step (e.g. grasp monitoring); may call fault().
   void set_step_hook(std::function<void()> hook) { hook_ = std::move(hook); }
 
-  // The object pose estimate given to the synthesiser: truth plus the configured noise.
+  // The object pose estimate given to the synthesiser: the caller's estimator when one is
+  // set (SkillOptions::pose_estimator), else truth plus the configured noise.
   Pose estimate_object_pose();
+  int estimator_calls() const { return estimator_calls_; }
 
   void fault(Fault f, const std::string& message);
   bool faulted() const { return outcome_->status == ExecutionStatus::kFault; }
@@ -83,6 +85,9 @@ class SkillRunner {
   std::string phase_ = "start";
   double saturated_since_ = -1;
   uint64_t noise_state_ = 0;
+  Pose last_estimate_ = Pose::Identity();
+  double last_estimate_time_ = -1;  // s; < 0: none yet
+  int estimator_calls_ = 0;
   std::function<void()> hook_;
 };
 

@@ -26,6 +26,37 @@ TEST(HfvcSkill, FrontPushMovesABox) {
   EXPECT_GT(out.syntheses, 100);
 }
 
+TEST(HfvcSkill, ACallersPoseEstimatorIsUsedAtItsPeriod) {
+  const WorldSpec spec = push_box_world_spec();
+  const HfvcParameter p = front_push_parameter(spec, 0.06);
+  // A stale (50 ms) estimate 2 mm off sideways: the push must still work.
+  SkillOptions o;
+  int calls = 0;
+  o.pose_estimator = [&calls](const World& w) {
+    ++calls;
+    Pose T = w.object_pose();
+    T.translation().y() += 0.002;
+    return T;
+  };
+  o.pose_estimator_period = 0.05;
+  World world(spec);
+  const Outcome out = execute_hfvc(world, p, o);
+  EXPECT_EQ(out.status, ExecutionStatus::kCompleted) << out.message;
+  EXPECT_GE(out.reached_pose.translation().x() - spec.object_pose.translation().x(), 0.04);
+  EXPECT_GE(calls, 5);
+  EXPECT_LE(calls, out.sim_time_s / 0.05 + 2);
+  EXPECT_LT(calls, out.syntheses);  // held between calls
+  // An estimate 30 cm off is really what synthesis acts on: the push cannot succeed.
+  o.pose_estimator = [](const World& w) {
+    Pose T = w.object_pose();
+    T.translation().x() += 0.3;
+    return T;
+  };
+  World world2(spec);
+  const Outcome wrong = execute_hfvc(world2, p, o);
+  EXPECT_FALSE(wrong.preconditions_satisfied) << wrong.message;
+}
+
 TEST(HfvcSkill, TopContactSlideDragsABoxAlongTheWall) {
   // problems/tasks/demo.yaml: a gelatin box standing 1 mm from the left wall, yaw 90 deg; its
   // parameter "top-slide-to-the-front" presses on the top face and drags it 5 cm to the front.
