@@ -29,7 +29,8 @@ double add_distance(const Pose& a, const Pose& b, const std::vector<Eigen::Vecto
 // Adjoint of T: maps body twists of frame b to frame a when T = T_ab.
 Matrix6d adjoint(const Pose& T);
 
-// Pose from position and yaw/pitch/roll-free pieces used by files: position + rotation about z.
-Pose make_pose(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation);
+// Pose from a position and a rotation (identity: a pure translation).
+Pose make_pose(const Eigen::Vector3d& position,
+               const Eigen::Matrix3d& rotation = Eigen::Matrix3d::Identity());
 
 }  // namespace shelfplan

@@ -9,16 +9,10 @@
 namespace shelfplan {
 namespace {
 
-Pose at(double x, double y, double z) {
-  Pose p = Pose::Identity();
-  p.translation() << x, y, z;
-  return p;
-}
-
 TEST(Collision, ObjectRestingOnTheFloorIsNotColliding) {
   const Shelf shelf;
   const Primitive box = Primitive::cuboid(0.05, 0.08, 0.1);
-  const CollisionResult r = check_object_shelf(shelf, box, at(0, 0, 0.05));
+  const CollisionResult r = check_object_shelf(shelf, box, make_pose({0, 0, 0.05}));
   EXPECT_FALSE(r.in_collision);
   EXPECT_NEAR(r.distance, 0.0, 1e-6);
   EXPECT_EQ(r.shape_b, "floor");
@@ -27,12 +21,12 @@ TEST(Collision, ObjectRestingOnTheFloorIsNotColliding) {
 TEST(Collision, DistanceToTheFloorAndWalls) {
   const Shelf shelf;  // inner 0.40 x 0.60 x 0.35, all walls
   const Primitive box = Primitive::cuboid(0.05, 0.08, 0.1);
-  CollisionResult r = check_object_shelf(shelf, box, at(0, 0, 0.06));
+  CollisionResult r = check_object_shelf(shelf, box, make_pose({0, 0, 0.06}));
   EXPECT_FALSE(r.in_collision);
   EXPECT_NEAR(r.distance, 0.01, 1e-6);
   EXPECT_EQ(r.shape_b, "floor");
   // 7 mm from the left wall (y = 0.3), 2 cm above the floor.
-  r = check_object_shelf(shelf, box, at(0, 0.3 - 0.04 - 0.007, 0.07));
+  r = check_object_shelf(shelf, box, make_pose({0, 0.3 - 0.04 - 0.007, 0.07}));
   EXPECT_NEAR(r.distance, 0.007, 1e-6);
   EXPECT_EQ(r.shape_b, "left");
   EXPECT_NEAR(r.point_b.y(), 0.3, 1e-6);
@@ -42,11 +36,11 @@ TEST(Collision, DistanceToTheFloorAndWalls) {
 TEST(Collision, PenetrationDepthIntoFloorAndWall) {
   const Shelf shelf;
   const Primitive box = Primitive::cuboid(0.05, 0.08, 0.1);
-  CollisionResult r = check_object_shelf(shelf, box, at(0, 0, 0.045));
+  CollisionResult r = check_object_shelf(shelf, box, make_pose({0, 0, 0.045}));
   EXPECT_TRUE(r.in_collision);
   EXPECT_NEAR(r.penetration_depth, 0.005, 1e-6);
   EXPECT_NEAR(r.distance, -0.005, 1e-6);
-  r = check_object_shelf(shelf, box, at(0.2 - 0.025 + 0.003, 0, 0.06));
+  r = check_object_shelf(shelf, box, make_pose({0.2 - 0.025 + 0.003, 0, 0.06}));
   EXPECT_TRUE(r.in_collision);
   EXPECT_EQ(r.shape_b, "back");
   EXPECT_NEAR(r.penetration_depth, 0.003, 1e-6);
@@ -58,7 +52,7 @@ TEST(Collision, MissingWallDoesNotCollide) {
   shelf.walls = walls_of_type("floor");
   const Primitive box = Primitive::cuboid(0.05, 0.08, 0.1);
   // Where the left wall would be: free, and the nearest slab is the floor 1 cm below.
-  const CollisionResult r = check_object_shelf(shelf, box, at(0, 0.3, 0.06));
+  const CollisionResult r = check_object_shelf(shelf, box, make_pose({0, 0.3, 0.06}));
   EXPECT_FALSE(r.in_collision);
   EXPECT_NEAR(r.distance, 0.01, 1e-6);
 }
@@ -85,7 +79,7 @@ TEST(Collision, LyingCylinderNearTheBackWall) {
 }
 
 Pose tcp_pointing_down(double x, double y, double z) {
-  Pose p = at(x, y, z);
+  Pose p = make_pose({x, y, z});
   p.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
   return p;
 }
@@ -106,7 +100,7 @@ TEST(Collision, GripperModelGeometry) {
 TEST(Collision, GripperAboveAndAroundAnObject) {
   const GripperModel g;  // opening 8 cm
   const Primitive box = Primitive::cuboid(0.05, 0.05, 0.1);
-  const Pose obj = at(0, 0, 0.05);
+  const Pose obj = make_pose({0, 0, 0.05});
   // Fingertips 3 cm above the top face of a box wider than the opening (fingers over it).
   const Primitive wide = Primitive::cuboid(0.05, 0.12, 0.1);
   CollisionResult r =
@@ -153,7 +147,7 @@ TEST(Collision, FastRejectWithoutDistance) {
   CollisionRequest req;
   req.compute_distance = false;
   const CollisionResult r =
-      check_object_shelf(shelf, Primitive::cuboid(0.05, 0.05, 0.05), at(0, 0, 0.1), req);
+      check_object_shelf(shelf, Primitive::cuboid(0.05, 0.05, 0.05), make_pose({0, 0, 0.1}), req);
   EXPECT_FALSE(r.in_collision);
   EXPECT_EQ(r.pairs_checked, 0);
 }

@@ -13,15 +13,9 @@
 namespace shelfplan {
 namespace {
 
-Pose at(double x, double y, double z) {
-  Pose p = Pose::Identity();
-  p.translation() << x, y, z;
-  return p;
-}
-
 TEST(Raycast, RayHitsABoxWhereGeometrySays) {
   RaycastScene scene;
-  scene.add_box(at(1, 0, 0), {0.2, 0.4, 0.6}, SegmentLabel::kObject);
+  scene.add_box(make_pose({1, 0, 0}), {0.2, 0.4, 0.6}, SegmentLabel::kObject);
   scene.commit();
   const RayHit h = scene.cast({0, 0.05, 0.1}, {1, 0, 0});
   ASSERT_TRUE(h.hit);
@@ -35,7 +29,7 @@ TEST(Raycast, RayHitsABoxWhereGeometrySays) {
 
 TEST(Raycast, RandomRaysHitACylinderOnItsSurface) {
   const Primitive can = Primitive::cylinder(0.05, 0.12);
-  Pose pose = at(0.3, -0.1, 0.2);
+  Pose pose = make_pose({0.3, -0.1, 0.2});
   pose.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 0).normalized()).toRotationMatrix();
   RaycastScene scene;
   scene.add_shape(primitive_shape(can, pose), SegmentLabel::kObject);
@@ -59,8 +53,8 @@ TEST(Raycast, RandomRaysHitACylinderOnItsSurface) {
 
 TEST(Raycast, CapsuleAndLabels) {
   RaycastScene scene;
-  scene.add_capsule(at(0, 0, 0), 0.05, 0.2, SegmentLabel::kRobot);
-  scene.add_box(at(0, 0, -1), {1, 1, 0.1}, SegmentLabel::kFloor);
+  scene.add_capsule(make_pose({0, 0, 0}), 0.05, 0.2, SegmentLabel::kRobot);
+  scene.add_box(make_pose({0, 0, -1}), {1, 1, 0.1}, SegmentLabel::kFloor);
   scene.commit();
   RayHit h = scene.cast({0, 0, 1}, {0, 0, -1});  // down onto the top hemisphere
   ASSERT_TRUE(h.hit);
@@ -75,7 +69,7 @@ TEST(Raycast, CapsuleAndLabels) {
 TEST(DepthCamera, NoiselessDepthDeprojectsOntoTheScene) {
   const Shelf shelf;
   const Primitive box = Primitive::cuboid(0.06, 0.15, 0.2);
-  const Pose pose = at(0.05, 0.02, 0.1);
+  const Pose pose = make_pose({0.05, 0.02, 0.1});
   const RaycastScene scene = make_shelf_scene(shelf, &box, &pose);
   std::mt19937_64 rng(1);
   std::vector<DepthImage> images;
@@ -102,7 +96,8 @@ TEST(DepthCamera, NoiselessDepthDeprojectsOntoTheScene) {
 
 TEST(DepthCamera, NoiseHasTheRequestedSpreadAndGrazingDropout) {
   RaycastScene scene;
-  scene.add_box(at(0, 0, -0.05), {4, 4, 0.1}, SegmentLabel::kFloor);  // top surface at z = 0
+  scene.add_box(make_pose({0, 0, -0.05}), {4, 4, 0.1},
+                SegmentLabel::kFloor);  // top surface at z = 0
   scene.commit();
   // Looking straight down from 1 m: every depth is 1 m, so the spread is the noise.
   Camera cam = look_at("down", {0, 0, 1}, {0, 0.001, 0});
