@@ -55,13 +55,18 @@ std::vector<Camera> default_cameras(const Shelf& shelf, const CameraIntrinsics& 
   return cams;
 }
 
-DepthImage render_depth(const RaycastScene& scene, const Camera& camera, const DepthNoise& noise,
-                        std::mt19937_64& rng) {
-  const int w = camera.intrinsics.width, h = camera.intrinsics.height;
+std::vector<Eigen::Vector3f> Camera::pixel_rays() const {
+  const int w = intrinsics.width, h = intrinsics.height;
   std::vector<Eigen::Vector3f> dirs(static_cast<size_t>(w) * h);
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u)
-      dirs[static_cast<size_t>(v) * w + u] = camera.pixel_ray(u, v).cast<float>();
+      dirs[static_cast<size_t>(v) * w + u] = pixel_ray(u, v).cast<float>();
+  return dirs;
+}
+
+DepthImage render_depth(const RaycastScene& scene, const Camera& camera, const DepthNoise& noise,
+                        std::mt19937_64& rng) {
+  const std::vector<Eigen::Vector3f> dirs = camera.pixel_rays();
   std::vector<float> t;
   std::vector<uint8_t> labels;
   std::vector<Eigen::Vector3f> normals;

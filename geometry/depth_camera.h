@@ -30,6 +30,8 @@ struct Camera {
   // Unnormalised ray direction in the world frame whose z component in the camera frame is 1,
   // so the ray parameter equals the depth.
   Eigen::Vector3d pixel_ray(double u, double v) const;
+  // pixel_ray of every pixel, row-major (index v * width + u), as RaycastScene::cast_bundle takes.
+  std::vector<Eigen::Vector3f> pixel_rays() const;
 };
 
 // A camera at `eye` looking at `target`, with image "up" as close to world +z as possible.

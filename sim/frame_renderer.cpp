@@ -105,10 +105,7 @@ void draw_outline(const Canvas& cv, const Camera& cam, const Primitive& prim, co
 void shade_view(const RaycastScene& scene, const Camera& cam, const Canvas& cv,
                 int64_t* foreground) {
   const int w = cv.width, h = cv.height;
-  std::vector<Eigen::Vector3f> dirs(static_cast<size_t>(w) * h);
-  for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u)
-      dirs[static_cast<size_t>(v) * w + u] = cam.pixel_ray(u, v).cast<float>();
+  const std::vector<Eigen::Vector3f> dirs = cam.pixel_rays();
   std::vector<float> t;
   std::vector<uint8_t> labels;
   std::vector<Eigen::Vector3f> normals;
