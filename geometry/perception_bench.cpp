@@ -5,16 +5,11 @@
 #include <ctime>
 
 #include "geometry/catalogue.h"
+#include "geometry/cpu_clock.h"
 
 namespace shelfplan {
 
 namespace {
-
-double process_cpu_seconds() {
-  timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 double wall_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();

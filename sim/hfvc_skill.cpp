@@ -2,8 +2,8 @@
 
 #include <Eigen/QR>
 #include <chrono>
-#include <ctime>
 
+#include "geometry/cpu_clock.h"
 #include "sim/panda.h"
 #include "sim/skill_runner.h"
 
@@ -36,8 +36,6 @@ HandCommand hand_command_from_hfvc(const HfvcCommand& c, const Pose& tcp_pose) {
 }
 
 namespace {
-
-double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 // Hand axes to try for a contact with outward normal n (world): straight along -n, then tilted
 // towards the inside of the shelf (+x) and downwards, then sideways (either way, so the wrist
@@ -94,7 +92,7 @@ double assumed_hand_friction(double finger_friction, double env_friction, double
 Outcome execute_hfvc(World& world, const HfvcParameter& p, const SkillOptions& o,
                      ExecutionLog* log) {
   const auto wall0 = std::chrono::steady_clock::now();
-  const double cpu0 = cpu_seconds();
+  const double cpu0 = process_cpu_seconds();
   const double t0 = world.time();
   Outcome out;
   out.start_pose = world.object_pose();
@@ -108,7 +106,7 @@ Outcome execute_hfvc(World& world, const HfvcParameter& p, const SkillOptions& o
     out.sim_time_s = world.time() - t0;
     out.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    out.cpu_time_s = cpu_seconds() - cpu0;
+    out.cpu_time_s = process_cpu_seconds() - cpu0;
     return out;
   };
 

@@ -5,9 +5,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <functional>
 
+#include "geometry/cpu_clock.h"
 #include "sim/collision_checker.h"
 #include "sim/controller.h"
 #include "sim/ik.h"
@@ -16,8 +16,6 @@
 
 namespace shelfplan {
 namespace {
-
-double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 Pose shifted(const Pose& T, const Eigen::Vector3d& d) {
   Pose out = T;
@@ -202,7 +200,7 @@ class PickPlacePlanner {
 Outcome execute_pick_place(World& world, const PickPlaceParameter& p, const SkillOptions& o,
                            const PickPlaceOptions& pp, ExecutionLog* log, PickPlaceReport* report) {
   const auto wall0 = std::chrono::steady_clock::now();
-  const double cpu0 = cpu_seconds();
+  const double cpu0 = process_cpu_seconds();
   const double t0 = world.time();
   const double dt = world.options().dt;
   Outcome out;
@@ -222,7 +220,7 @@ Outcome execute_pick_place(World& world, const PickPlaceParameter& p, const Skil
     out.sim_time_s = world.time() - t0;
     out.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    out.cpu_time_s = cpu_seconds() - cpu0;
+    out.cpu_time_s = process_cpu_seconds() - cpu0;
     if (report) *report = rep;
     return out;
   };

@@ -1,15 +1,11 @@
 #include "sim/sim_bench.h"
 
-#include <ctime>
-
+#include "geometry/cpu_clock.h"
 #include "sim/hfvc_skill.h"
 #include "sim/panda.h"
 #include "sim/standard_scenes.h"
 
 namespace shelfplan {
-namespace {
-double cpu_now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
-}  // namespace
 
 SimBenchResult run_sim_bench(int executions, const SkillOptions& options,
                              const WorldOptions& world_options) {
@@ -21,23 +17,23 @@ SimBenchResult run_sim_bench(int executions, const SkillOptions& options,
   {
     const RobotModel& m = world.model();
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.num_dofs());
-    const double c0 = cpu_now();
+    const double c0 = process_cpu_seconds();
     const int n = 2000;
     for (int k = 0; k < n; ++k) {
       world.set_joint_torques(m.inverse_dynamics(spec.robot_base, world.q(), world.qd(), zero,
                                                  world.options().gravity));
       world.step();
     }
-    r.step_us = 1e6 * (cpu_now() - c0) / n;
+    r.step_us = 1e6 * (process_cpu_seconds() - c0) / n;
   }
   World fresh(spec, world_options);
   const WorldState start = fresh.save();
   double hfvc_sim = 0, hfvc_cpu = 0, synth = 0, restore_cpu = 0;
   long syntheses = 0;
   for (int i = 0; i < executions; ++i) {
-    const double r0 = cpu_now();
+    const double r0 = process_cpu_seconds();
     fresh.restore(start);
-    restore_cpu += cpu_now() - r0;
+    restore_cpu += process_cpu_seconds() - r0;
     // 4-6 cm straight in. Subgoals off to the side (the old bench's up to 2 cm) make the force
     // QP infeasible once the remaining error turns sideways, so those timed mostly the 0.2 s to
     // the synthesis fault instead of a whole push.
