@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(shelfplan VERSION 0.1.0 LANGUAGES CXX)
+project(shelfplan VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -16,6 +16,13 @@ option(SHELFPLAN_BUILD_BENCH "Build Google Benchmark targets" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(ShelfplanWarnings)
+configure_file(cmake/source_dir.h.in ${CMAKE_BINARY_DIR}/generated/shelfplan/source_dir.h @ONLY)
+target_include_directories(shelfplan_flags INTERFACE ${CMAKE_BINARY_DIR}/generated)
+# A compiler cache when the machine has one (several checkouts of one tree build mostly from it).
+find_program(SHELFPLAN_CCACHE ccache)
+if(SHELFPLAN_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SHELFPLAN_CCACHE})
+endif()
 if(SHELFPLAN_FUZZ)
   # Fuzz builds compile only the file readers (tests/fuzz/CMakeLists.txt).
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -8,8 +8,5 @@ function(shelfplan_add_test name dir)
   endif()
   add_executable(${name} ${srcs})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
-  target_compile_definitions(${name} PRIVATE
-    SHELFPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    SHELFPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${dir})
 endfunction()

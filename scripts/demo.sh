@@ -3,4 +3,9 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/build.sh"
-"$root/build/engine/shelfplan" solve "$root/problems/tasks/demo.yaml" "$@"
+exe="$root/build/bin/shelfplan"
+if [[ ! -x "$exe" ]]; then
+  echo "demo: $exe was not built" >&2
+  exit 2
+fi
+exec "$exe" solve "$root/problems/tasks/demo.yaml" "$@"

@@ -10,6 +10,7 @@ packages=(
   libnlopt-cxx-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
+  libhdf5-dev gnuplot-nox libtorch-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,4 +1,5 @@
 #include "sim/panda.h"
+#include "shelfplan/source_dir.h"
 
 namespace shelfplan {
 

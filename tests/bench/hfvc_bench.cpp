@@ -20,6 +20,7 @@
 
 #include "optim/hfvc/hfvc_problem.h"
 #include "optim/solver_registry.h"
+#include "shelfplan/source_dir.h"
 
 namespace {
 

@@ -19,6 +19,7 @@
 #include "optim/qp_file.h"
 #include "optim/solver_registry.h"
 #include "tests/optim/hfvc_like_qp.h"
+#include "shelfplan/source_dir.h"
 
 namespace shelfplan {
 namespace {

@@ -6,6 +6,7 @@
 #include <regex>
 
 #include "geometry/input_error.h"
+#include "shelfplan/source_dir.h"
 
 namespace shelfplan {
 namespace {

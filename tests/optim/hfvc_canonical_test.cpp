@@ -15,6 +15,7 @@
 #include "optim/hfvc/hfvc_problem.h"
 #include "optim/qp_yaml.h"
 #include "optim/solver_registry.h"
+#include "shelfplan/source_dir.h"
 
 namespace shelfplan {
 namespace {

@@ -9,6 +9,7 @@
 #include "optim/hfvc/qp_export.h"
 #include "optim/qp_yaml.h"
 #include "optim/qps_reader.h"
+#include "shelfplan/source_dir.h"
 
 namespace shelfplan {
 namespace {

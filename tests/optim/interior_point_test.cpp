@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "optim/qps_reader.h"
+#include "shelfplan/source_dir.h"
 
 namespace shelfplan {
 namespace {

@@ -8,6 +8,7 @@
 #include "optim/qp_file.h"
 #include "optim/qp_yaml.h"
 #include "optim/solver_registry.h"
+#include "shelfplan/source_dir.h"
 
 namespace shelfplan {
 namespace {

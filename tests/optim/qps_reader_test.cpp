@@ -8,6 +8,7 @@
 #include "optim/qp_file.h"
 #include "optim/qps_reader.h"
 #include "optim/solver_registry.h"
+#include "shelfplan/source_dir.h"
 
 namespace shelfplan {
 namespace {

@@ -8,6 +8,7 @@
 #include "sim/panda.h"
 #include "sim/skill_parameters.h"
 #include "sim/standard_scenes.h"
+#include "shelfplan/source_dir.h"
 
 namespace shelfplan {
 namespace {

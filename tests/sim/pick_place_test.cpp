@@ -11,6 +11,7 @@
 #include "sim/grasp.h"
 #include "sim/pick_place_skill.h"
 #include "sim/skill_parameters.h"
+#include "shelfplan/source_dir.h"
 
 namespace shelfplan {
 namespace {
