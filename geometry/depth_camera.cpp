@@ -99,7 +99,7 @@ DepthImage render_depth(const RaycastScene& scene, const Camera& camera, const D
     const double z = img.depth[k];
     const double s = noise.sigma + noise.sigma_quadratic * z * z;
     const double zn = z + s * gauss(rng);
-    if (zn < camera.min_depth || zn > camera.max_depth) {
+    if (!(zn >= camera.min_depth && zn <= camera.max_depth)) {  // also drops NaN
       img.depth[k] = 0;
       img.label[k] = static_cast<uint8_t>(SegmentLabel::kNone);
     } else {
@@ -114,7 +114,7 @@ LabelledCloud fuse_depth_images(const std::vector<DepthImage>& images, int strid
   stride = std::max(1, stride);
   size_t total = 0;
   for (const auto& img : images)
-    for (float z : img.depth) total += z > 0;
+    for (float z : img.depth) total += z > 0;  // false for NaN, as below
   cloud.points.reserve(total);
   cloud.truth.reserve(total);
   cloud.camera_index.reserve(total);
@@ -133,7 +133,7 @@ LabelledCloud fuse_depth_images(const std::vector<DepthImage>& images, int strid
       const uint8_t* label = img.label.data() + static_cast<size_t>(v) * img.width();
       for (int u = 0; u < img.width(); u += stride) {
         const double z = depth[u];
-        if (z <= 0) continue;
+        if (!(z > 0)) continue;  // no return (0) or not a number: not a point
         cloud.points.push_back(c + z * (row + (u - k.cx) * du));
         cloud.truth.push_back(static_cast<SegmentLabel>(label[u]));
         cloud.camera_index.push_back(static_cast<int>(ci));

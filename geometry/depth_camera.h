@@ -42,6 +42,10 @@ Camera look_at(const std::string& name, const Eigen::Vector3d& eye, const Eigen:
 // each side) whose views together cover the floor, the walls and the object.
 std::vector<Camera> default_cameras(const Shelf& shelf, const CameraIntrinsics& intrinsics = {});
 
+// The largest depth-noise sigma the command line accepts (m): far beyond any real sensor, and
+// perception has long stopped finding planes by then.
+constexpr double kMaxDepthNoiseSigma = 0.1;
+
 struct DepthNoise {
   bool enabled = true;
   double sigma = 0.001;          // m, Gaussian noise on the depth

@@ -1,8 +1,10 @@
 #include "geometry/yaml_fields.h"
 
 #include <cmath>
-#include <fstream>
+#include <map>
 #include <sstream>
+
+#include "geometry/input_file.h"
 
 namespace shelfplan {
 namespace {
@@ -22,11 +24,47 @@ std::string describe(Range r) {
   return s.str();
 }
 
+// yaml-cpp keeps the first of two equal keys and drops the second without a word; a second
+// document after `---` is dropped the same way. Both hide a user's edit, so both are errors.
+// Aliases are walked where they are used; the node budget keeps an alias bomb from hanging.
+void reject_duplicate_keys(const YAML::Node& n, const std::string& name, const std::string& path,
+                           size_t* budget) {
+  if (*budget == 0)
+    fail_at(n, name, path, "document too large (more than 10^6 nodes counting aliases)");
+  --*budget;
+  if (n.IsSequence()) {
+    size_t i = 0;
+    for (const YAML::Node& child : n)
+      reject_duplicate_keys(child, name, path + "[" + std::to_string(i++) + "]", budget);
+  } else if (n.IsMap()) {
+    std::map<std::string, YAML::Mark> seen;
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string key = it->first.IsScalar() ? it->first.Scalar() : "?";
+      const std::string field = path.empty() ? key : path + "." + key;
+      if (it->first.IsScalar()) {
+        const auto [first, inserted] = seen.emplace(key, it->first.Mark());
+        if (!inserted)
+          fail_at(it->first, name, field,
+                  "duplicate key (first given at line " + std::to_string(first->second.line + 1) +
+                      ")");
+      }
+      reject_duplicate_keys(it->second, name, field, budget);
+    }
+  }
+}
+
 YamlDocument parse(std::istream& in, const std::string& name) {
   try {
-    YamlDocument doc{name, YAML::Load(in)};
+    std::vector<YAML::Node> docs = YAML::LoadAll(in);
+    if (docs.empty()) throw InputError(name, 0, 0, "", "file is empty");
+    if (docs.size() > 1)
+      fail_at(docs[1], name, "",
+              "a second YAML document (after `---`); a file holds exactly one");
+    YamlDocument doc{name, docs[0]};
     if (!doc.root.IsDefined() || doc.root.IsNull())
       throw InputError(name, 0, 0, "", "file is empty");
+    size_t budget = 1000000;
+    reject_duplicate_keys(doc.root, name, "", &budget);
     return doc;
   } catch (const YAML::ParserException& e) {
     throw InputError(name, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax: " + e.msg);
@@ -36,8 +74,7 @@ YamlDocument parse(std::istream& in, const std::string& name) {
 }  // namespace
 
 YamlDocument load_yaml_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, 0, "", "cannot open file");
+  std::istringstream in(read_input_file(path));
   return parse(in, path);
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "geometry/input_error.h"
+#include "geometry/input_file.h"
 
 namespace shelfplan {
 namespace {
@@ -470,8 +471,7 @@ QuadraticProgram read_qps_string(const std::string& text, const std::string& nam
 }
 
 QuadraticProgram read_qps_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, 0, "", "cannot open file");
+  std::istringstream in(read_input_file(path));
   return QpsParser(path).parse(in);
 }
 

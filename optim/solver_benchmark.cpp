@@ -15,7 +15,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "geometry/child_process.h"
 #include "geometry/input_error.h"
+#include "geometry/input_file.h"
 #include "optim/qp_file.h"
 #include "optim/solver_registry.h"
 
@@ -31,7 +33,7 @@ std::map<std::string, std::optional<double>> read_references(const fs::path& dir
   std::map<std::string, std::optional<double>> refs;
   const fs::path file = dir / "reference.json";
   if (!fs::exists(file)) return refs;
-  std::ifstream in(file);
+  std::istringstream in(read_input_file(file.string()));
   nlohmann::json j;
   try {
     in >> j;
@@ -88,7 +90,7 @@ nlohmann::json run_pair_isolated(const QuadraticProgram& qp, const Solver& solve
   int fds[2];
   if (::pipe(fds) != 0) return run_pair(qp, solver, options, repeat);
   std::fflush(nullptr);
-  const pid_t pid = ::fork();
+  const pid_t pid = fork_child();  // dies with this process (interrupts included)
   if (pid < 0) {
     ::close(fds[0]);
     ::close(fds[1]);
@@ -135,6 +137,7 @@ nlohmann::json run_pair_isolated(const QuadraticProgram& qp, const Solver& solve
   ::close(fds[0]);
   int wstatus = 0;
   ::waitpid(pid, &wstatus, 0);
+  forget_child(pid);
   if (killed)
     return {{"status", "time_limit"},
             {"message", "killed after " + std::to_string(deadline_s) +

@@ -16,6 +16,11 @@ namespace shelfplan {
 
 class World;
 
+// The largest pose-estimate noise the command line accepts: a 1 m / 180 deg standard deviation
+// is no estimate at all, and much larger values only overflow the pose arithmetic.
+constexpr double kMaxPoseNoisePosition = 1.0;  // m
+constexpr double kMaxPoseNoiseRotation = M_PI;  // rad
+
 struct SkillOptions {
   // Free motion.
   double joint_speed = 1.0;         // rad/s, largest joint speed of planned joint moves

@@ -1,11 +1,71 @@
 #include "sim/skill_parameters.h"
 
+#include <cmath>
+#include <cstdio>
+
 #include "geometry/scene_yaml.h"
 #include "geometry/yaml_fields.h"
 
 namespace shelfplan {
+namespace {
 
-std::vector<HfvcParameter> load_hfvc_parameters(const std::string& path, const Pose& start) {
+// Why `point` with outward `normal` (object frame) is not a contact on the primitive's surface
+// ("" when it is): the point within kSurfaceTolerance of the surface, the normal within
+// kNormalTolerance of the outward normal of a face the point lies on (either face at an edge).
+constexpr double kSurfaceTolerance = 0.002;            // m
+constexpr double kNormalTolerance = 30.0 * M_PI / 180;  // rad
+
+std::string contact_violation(const Primitive& prim, const Eigen::Vector3d& point,
+                              const Eigen::Vector3d& normal) {
+  const double cos_tol = std::cos(kNormalTolerance);
+  std::vector<Eigen::Vector3d> faces;  // outward normals of the faces the point lies on
+  double distance = 0;
+  char buf[240];
+  if (prim.type == PrimitiveType::kCuboid) {
+    const Eigen::Vector3d h = prim.half_extents();
+    const Eigen::Vector3d a = point.cwiseAbs();
+    const Eigen::Vector3d out = (a - h).cwiseMax(0.0);
+    distance = out.norm() > 0 ? out.norm() : (h - a).minCoeff();
+    for (int i = 0; i < 3; ++i)
+      if (std::abs(a[i] - h[i]) <= kSurfaceTolerance)
+        faces.push_back(Eigen::Vector3d::Unit(i) * (point[i] < 0 ? -1.0 : 1.0));
+  } else {
+    const double r = point.head<2>().norm(), R = prim.radius(), H = 0.5 * prim.height();
+    const double side = r > R || std::abs(point.z()) > H
+                            ? Eigen::Vector2d(std::max(r - R, 0.0),
+                                              std::max(std::abs(point.z()) - H, 0.0))
+                                  .norm()
+                            : std::min(R - r, H - std::abs(point.z()));
+    distance = side;
+    if (std::abs(r - R) <= kSurfaceTolerance && std::abs(point.z()) <= H + kSurfaceTolerance &&
+        r > 0)
+      faces.push_back(Eigen::Vector3d(point.x() / r, point.y() / r, 0));
+    if (std::abs(std::abs(point.z()) - H) <= kSurfaceTolerance && r <= R + kSurfaceTolerance)
+      faces.push_back(Eigen::Vector3d(0, 0, point.z() < 0 ? -1.0 : 1.0));
+  }
+  if (faces.empty()) {
+    std::snprintf(buf, sizeof buf,
+                  "[%.4f, %.4f, %.4f] is %.1f mm from the object's surface (at most %.0f mm)",
+                  point.x(), point.y(), point.z(), 1000 * distance, 1000 * kSurfaceTolerance);
+    return buf;
+  }
+  for (const Eigen::Vector3d& f : faces)
+    if (f.dot(normal) >= cos_tol) return "";
+  std::snprintf(buf, sizeof buf,
+                "normal [%.3f, %.3f, %.3f] is more than %.0f deg from the outward surface normal "
+                "[%.3f, %.3f, %.3f] at the point",
+                normal.x(), normal.y(), normal.z(), kNormalTolerance * 180 / M_PI, faces[0].x(),
+                faces[0].y(), faces[0].z());
+  return buf;
+}
+
+// A subgoal may be tilted (topples) but the object there must be inside the shelf.
+constexpr double kSubgoalTolerance = 0.001;  // m
+
+}  // namespace
+
+std::vector<HfvcParameter> load_hfvc_parameters(const std::string& path, const Pose& start,
+                                                const Primitive& primitive, const Shelf& shelf) {
   const YamlDocument doc = load_yaml_file(path);
   const YamlMap root(doc.root, doc.file, "");
   std::vector<HfvcParameter> out;
@@ -21,17 +81,25 @@ std::vector<HfvcParameter> load_hfvc_parameters(const std::string& path, const P
     p.contact_normal = c.vec3("normal", {-1, 1});
     if (p.contact_normal.norm() < 1e-6) c.fail("normal", "must not be zero");
     p.contact_normal.normalize();
+    if (const std::string bad = contact_violation(primitive, p.contact_point, p.contact_normal);
+        !bad.empty())
+      c.fail_here("not a contact on the object's surface: " + bad);
     c.finish();
     if (m.has("subgoal") == m.has("subgoal_offset"))
       m.fail_here("give exactly one of subgoal and subgoal_offset");
-    if (m.has("subgoal")) {
-      p.subgoal = read_pose(m.map("subgoal"));
+    const std::string goal_key = m.has("subgoal") ? "subgoal" : "subgoal_offset";
+    const YamlMap g = m.map(goal_key);
+    if (goal_key == "subgoal") {
+      p.subgoal = read_pose(g);
     } else {
-      const Pose d = read_pose(m.map("subgoal_offset"));
+      const Pose d = read_pose(g);
       p.subgoal = start;
       p.subgoal.linear() = d.linear() * start.linear();
       p.subgoal.translation() = start.translation() + d.translation();
     }
+    if (const std::string bad = placement_violation(shelf, primitive, p.subgoal, kSubgoalTolerance);
+        !bad.empty())
+      g.fail_here("the subgoal is outside the shelf's free space: " + bad);
     m.finish();
     out.push_back(p);
   }

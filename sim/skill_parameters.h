@@ -26,8 +26,11 @@
 
 namespace shelfplan {
 
-// Throws InputError (file:line:column: field: message).
-std::vector<HfvcParameter> load_hfvc_parameters(const std::string& path, const Pose& start);
+// Contact points must lie on the surface of `primitive` (within 2 mm, normal within 30 deg of the
+// outward normal there) and the object at each subgoal inside the shelf's free space
+// (geometry/scene.h placement_violation). Throws InputError (file:line:column: field: message).
+std::vector<HfvcParameter> load_hfvc_parameters(const std::string& path, const Pose& start,
+                                                const Primitive& primitive, const Shelf& shelf);
 
 // Grasps are checked against `primitive` with `grasps` (its max_width: the hand's), placements
 // against the shelf's free space (geometry/scene.h placement_violation). Throws InputError.

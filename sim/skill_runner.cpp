@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "geometry/input_error.h"
 #include "sim/panda.h"
 
 namespace shelfplan {
@@ -20,6 +21,21 @@ Eigen::Matrix3d frame_from_z(const Eigen::Vector3d& z_in, double roll) {
   return R * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
 
+// The options a caller can get wrong from user input; written as !(in range) so NaN fails too.
+// Out-of-range values used to surface as NaN poses deep inside synthesis (an internal error) or
+// as a modulo by zero (synthesis_period 0).
+void SkillRunner::check_options(const SkillOptions& o) {
+  if (!(o.pose_noise_position >= 0 && o.pose_noise_position <= kMaxPoseNoisePosition))
+    throw InputError("", 0, 0, "pose_noise_position",
+                     "must be in [0, " + std::to_string(kMaxPoseNoisePosition) + "] m");
+  if (!(o.pose_noise_rotation >= 0 && o.pose_noise_rotation <= kMaxPoseNoiseRotation))
+    throw InputError("", 0, 0, "pose_noise_rotation",
+                     "must be in [0, " + std::to_string(kMaxPoseNoiseRotation) + "] rad");
+  if (o.synthesis_period < 1) throw InputError("", 0, 0, "synthesis_period", "must be >= 1");
+  if (!(o.pose_estimator_period >= 0))
+    throw InputError("", 0, 0, "pose_estimator_period", "must be >= 0");
+}
+
 SkillRunner::SkillRunner(World& world, const SkillOptions& options, Outcome* outcome,
                          ExecutionLog* log)
     : world_(world),
@@ -32,6 +48,7 @@ SkillRunner::SkillRunner(World& world, const SkillOptions& options, Outcome* out
       checker_(world.model(), world.spec().robot_base, world.spec().shelf, world.spec().object,
                world.object_pose()),
       noise_state_(options.noise_seed) {
+  check_options(options);
   cartesian_.reset(world.tcp_pose(), world.q());
   fingers_.mode = FingerCommand::Mode::kPosition;
   fingers_.position = world.q()[panda::kFingerDof0];

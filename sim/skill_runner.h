@@ -28,7 +28,11 @@ struct ApproachPlan {
 
 class SkillRunner {
  public:
+  // Throws InputError (check_options) for options no execution can run with.
   SkillRunner(World& world, const SkillOptions& options, Outcome* outcome, ExecutionLog* log);
+  // Pose noise NaN, negative or above kMaxPoseNoise*, synthesis_period < 1: InputError naming
+  // the field.
+  static void check_options(const SkillOptions& options);
 
   World& world() { return world_; }
   const SkillOptions& options() const { return options_; }

@@ -10,6 +10,11 @@ add_test(NAME cli.help COMMAND shelfplan --help)
 add_test(NAME cli.bad_input_exit_code COMMAND ${CMAKE_COMMAND}
   -DEXE=$<TARGET_FILE:shelfplan> -DSRC=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/engine/cli_exit_codes.cmake)
+add_test(NAME cli.bad_input COMMAND ${CMAKE_COMMAND}
+  -DEXE=$<TARGET_FILE:shelfplan> -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/engine/cli_bad_input.cmake)
+add_test(NAME cli.interrupt_bench_solvers COMMAND bash
+  ${CMAKE_CURRENT_SOURCE_DIR}/engine/cli_interrupt.sh $<TARGET_FILE:shelfplan> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.execute_png COMMAND ${CMAKE_COMMAND}
   -DEXE=$<TARGET_FILE:shelfplan> -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/engine/cli_execute_png.cmake)

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "engine/cli/command.h"
+#include "engine/cli/option_checks.h"
 #include "engine/cli/output.h"
 #include "geometry/perception_bench.h"
 
@@ -18,9 +19,9 @@ nlohmann::json quantiles_json(const Quantiles& q) {
 class BenchPerceptionCommand : public Command {
  public:
   void configure(CLI::App& app) override {
-    app.add_option("--count", count_, "Number of random scenes")->check(CLI::PositiveNumber);
+    app.add_option("--count", count_, "Number of random scenes")->check(integer_in(1, 1000000));
     app.add_option("--noise", noise_, "Depth noise sigma in metres (0 = none, no dropout)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(number_in(0, kMaxDepthNoiseSigma));
     app.add_flag("--cases", print_cases_, "Print one line per scene");
   }
 
@@ -60,16 +61,24 @@ class BenchPerceptionCommand : public Command {
       std::printf("%-28s %10.2f %10.2f %10.2f\n", name, q.median * scale, q.p95 * scale,
                   q.max * scale);
     };
-    row("position error (mm)", rep.position_mm, 1);
-    row("rotation error (deg)", rep.rotation_deg, 1);
-    row("max dimension error (mm)", rep.dimension_mm, 1);
+    // Errors exist only for scenes with an estimate; with none, there is nothing to print (a
+    // row of zeros once read as perfect accuracy).
+    const int estimated = o.count - rep.failures;
+    if (estimated > 0) {
+      row("position error (mm)", rep.position_mm, 1);
+      row("rotation error (deg)", rep.rotation_deg, 1);
+      row("max dimension error (mm)", rep.dimension_mm, 1);
+    } else {
+      std::printf("%-28s %10s %10s %10s  (no scene was perceived)\n", "errors", "-", "-", "-");
+    }
     row("time per scene, wall (ms)", rep.time_s, 1000);
     row("time per scene, CPU (ms)", rep.cpu_time_s, 1000);
     row("  render 3 views (ms)", rep.render_s, 1000);
     row("  segment (ms)", rep.segment_s, 1000);
     row("  fit (ms)", rep.fit_s, 1000);
     std::printf("type accuracy                %9.1f %%\n", 100 * rep.type_accuracy);
-    std::printf("failures (no estimate)       %10d\n", rep.failures);
+    std::printf("failures (no estimate)       %10d of %d%s\n", rep.failures, o.count,
+                rep.failures ? "  (errors above are over the perceived scenes only)" : "");
     // Per object, so that a weak object is visible.
     std::map<std::string, std::vector<double>> per_object;
     std::map<std::string, int> per_object_right;
@@ -83,6 +92,8 @@ class BenchPerceptionCommand : public Command {
                   per_object_right[name]);
 
     if (!common.json_path.empty()) {
+      // null, not 0, when no scene was perceived.
+      auto err = [&](double v) { return estimated > 0 ? nlohmann::json(v) : nlohmann::json(); };
       nlohmann::json cases = nlohmann::json::array();
       for (const auto& c : rep.cases)
         cases.push_back({{"object", c.object},
@@ -99,12 +110,13 @@ class BenchPerceptionCommand : public Command {
       write_json_file(common.json_path, {{"scenes", o.count},
                                          {"seed", o.seed},
                                          {"noise_sigma", o.noise_sigma},
-                                         {"median_position_error_mm", rep.position_mm.median},
-                                         {"p95_position_error_mm", rep.position_mm.p95},
-                                         {"median_rotation_error_deg", rep.rotation_deg.median},
-                                         {"p95_rotation_error_deg", rep.rotation_deg.p95},
-                                         {"median_dimension_error_mm", rep.dimension_mm.median},
-                                         {"p95_dimension_error_mm", rep.dimension_mm.p95},
+                                         {"perceived", estimated},
+                                         {"median_position_error_mm", err(rep.position_mm.median)},
+                                         {"p95_position_error_mm", err(rep.position_mm.p95)},
+                                         {"median_rotation_error_deg", err(rep.rotation_deg.median)},
+                                         {"p95_rotation_error_deg", err(rep.rotation_deg.p95)},
+                                         {"median_dimension_error_mm", err(rep.dimension_mm.median)},
+                                         {"p95_dimension_error_mm", err(rep.dimension_mm.p95)},
                                          {"type_accuracy", rep.type_accuracy},
                                          {"failures", rep.failures},
                                          {"median_time_s", rep.time_s.median},
@@ -113,9 +125,14 @@ class BenchPerceptionCommand : public Command {
                        {"median_render_time_s", rep.render_s.median},
                        {"median_segment_time_s", rep.segment_s.median},
                        {"median_fit_time_s", rep.fit_s.median},
-                                         {"position_error_mm", quantiles_json(rep.position_mm)},
-                                         {"rotation_error_deg", quantiles_json(rep.rotation_deg)},
+                                         {"position_error_mm", estimated > 0 ? quantiles_json(rep.position_mm) : nlohmann::json()},
+                                         {"rotation_error_deg", estimated > 0 ? quantiles_json(rep.rotation_deg) : nlohmann::json()},
                                          {"cases", cases}});
+    }
+    if (rep.failures > 0) {
+      std::fprintf(stderr, "perception failed on %d of %d scenes (see --cases)\n", rep.failures,
+                   o.count);
+      return kExitTaskFailed;
     }
     return kExitOk;
   }

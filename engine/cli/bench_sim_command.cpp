@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "engine/cli/command.h"
+#include "engine/cli/option_checks.h"
 #include "engine/cli/output.h"
 #include "sim/sim_bench.h"
 
@@ -12,11 +13,12 @@ class BenchSimCommand : public Command {
  public:
   void configure(CLI::App& app) override {
     app.add_option("--executions", executions_, "Front-push executions to time")
-        ->check(CLI::Range(1, 10000));
-    app.add_option("--synthesis-period", period_, "Control steps per re-synthesis");
+        ->check(integer_in(1, 10000));
+    app.add_option("--synthesis-period", period_, "Control steps per re-synthesis (>= 1)")
+        ->check(integer_in(1, 100000));
     app.add_option("--solver-residual-threshold", world_.solver_residual_threshold,
                    "Bullet's early-exit residual (0 = all iterations every step)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(non_negative());
   }
   int run(const CommonOptions& common) override {
     SkillOptions options;

@@ -32,7 +32,7 @@ class BenchSolversCommand : public Command {
     app.add_flag("--no-isolate", no_isolate_,
                  "Run solves in this process (no child processes; the time limit is then only "
                  "the backends' own)");
-    app.add_option("--markdown", markdown_path_, "Write the tables as Markdown to FILE");
+    add_output_file(app, "--markdown", markdown_path_, "Write the tables as Markdown to FILE");
   }
 
   int run(const CommonOptions& common) override {

@@ -2,9 +2,9 @@
 // parameter in the Bullet world built from the task's start state and prints the outcome
 // (docs/sim.md). Both skills write the same JSON keys; each adds a few of its own.
 #include <cstdio>
-#include <filesystem>
 
 #include "engine/cli/command.h"
+#include "engine/cli/option_checks.h"
 #include "engine/cli/output.h"
 #include "engine/task_problem.h"
 #include "engine/task_world.h"
@@ -24,25 +24,25 @@ class ExecuteCommand : public Command {
     app.add_option("--skill", skill_, "hfvc or pick-place")
         ->check(CLI::IsMember({"hfvc", "pick-place"}))
         ->required();
-    app.add_option("--param", index_, "Index of the parameter in --params")->required();
+    app.add_option("--param", index_, "Index of the parameter in --params")
+        ->required()
+        ->check(integer_in(0, 1000000000));
     app.add_option("--params", params_, "Skill parameter file (docs/sim.md)")->required();
-    app.add_option("--log", log_, "CSV time series of poses, forces, torques");
-    app.add_option("--png", png_,
+    add_output_file(app, "--log", log_, "CSV time series of poses, forces, torques");
+    add_output_directory(app, "--png", png_,
                    "Directory for PNG frames (frame_00000.png, ...: two shaded views, subgoal "
                    "outline, contact force)");
     app.add_option("--png-period", png_period_, "Simulated seconds between PNG frames")
-        ->check(CLI::Range(0.01, 10.0));
-    app.add_option("--noise-position", noise_p_, "Pose-estimate noise std (m)");
-    app.add_option("--noise-rotation", noise_r_, "Pose-estimate noise std (rad)");
-    app.add_option("--synthesis-period", period_, "Control steps per HFVC re-synthesis");
+        ->check(number_in(0.01, 10.0));
+    app.add_option("--noise-position", noise_p_, "Pose-estimate noise std (m)")
+        ->check(number_in(0, kMaxPoseNoisePosition));
+    app.add_option("--noise-rotation", noise_r_, "Pose-estimate noise std (rad)")
+        ->check(number_in(0, kMaxPoseNoiseRotation));
+    app.add_option("--synthesis-period", period_, "Control steps per HFVC re-synthesis (>= 1)")
+        ->check(integer_in(1, 100000));
   }
 
   int run(const CommonOptions& common) override {
-    if (!png_.empty()) {
-      std::error_code ec;
-      std::filesystem::create_directories(png_, ec);
-      if (ec) throw InputError(png_, 0, 0, "--png", "cannot create directory: " + ec.message());
-    }
     const TaskProblem task = load_task_problem(path_);
     const WorldSpec spec = task_world_spec(task);
     SkillOptions options;
@@ -58,7 +58,7 @@ class ExecuteCommand : public Command {
     std::string label;
     nlohmann::json extra = nlohmann::json::object();
     if (skill_ == "hfvc") {
-      const std::vector<HfvcParameter> params = load_hfvc_parameters(params_, task.start);
+      const std::vector<HfvcParameter> params = load_hfvc_parameters(params_, task.start, spec.object.primitive, spec.shelf);
       check_index(params.size());
       label = params[static_cast<size_t>(index_)].label;
       Progress(common.quiet).line("executing " + label);
@@ -103,8 +103,9 @@ class ExecuteCommand : public Command {
         "%.1f us each)\n",
         out.sim_time_s, out.wall_time_s, out.cpu_time_s, out.syntheses, out.synthesis_failures,
         out.syntheses ? 1e6 * out.synthesis_time_s / out.syntheses : 0.0);
-    if (!log_.empty()) write_text_file(log_, log.to_csv());
+    if (!log_.empty()) write_text_file(log_, log.to_csv(), "--log");
     if (!png_.empty()) {
+      ensure_output_directory(png_, "--png");
       if (log.rows.empty()) log.rows.push_back(log_row_of(world, "end"));  // e.g. no approach
       FrameOptions frames;
       frames.period_s = png_period_;
@@ -132,7 +133,7 @@ class ExecuteCommand : public Command {
                           {"synthesis_failures", out.synthesis_failures},
                           {"synthesis_time_s", out.synthesis_time_s}};
       j.update(extra);
-      write_json_file(common.json_path, j);
+      write_json_file(common.json_path, j, "--json");
     }
     return out.preconditions_satisfied ? kExitOk : kExitTaskFailed;
   }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/cli/command.h"
+#include "engine/cli/option_checks.h"
 #include "engine/cli/output.h"
 #include "geometry/input_error.h"
 #include "optim/hfvc/hfvc_json.h"
@@ -34,10 +35,9 @@ class HfvcCommandLine : public Command {
   void configure(CLI::App& app) override {
     app.add_option("problem", path_, "HFVC problem file (problems/hfvc/*.yaml)")->required();
     app.add_option("--repeat", repeat_, "Synthesise K times and report the median time")
-        ->check(CLI::Range(1, 1000000));
-    app.add_option("--export-qp", export_path_,
-                   "Write the force QP (2) to FILE (.yaml: the YAML QP format, .qps: QPS)")
-        ->type_name("FILE");
+        ->check(integer_in(1, 1000000));
+    add_output_file(app, "--export-qp", export_path_,
+                    "Write the force QP (2) to FILE (.yaml: the YAML QP format, .qps: QPS)");
   }
 
   int run(const CommonOptions& common) override {

@@ -2,6 +2,8 @@
 #include <iostream>
 
 #include "engine/cli/command.h"
+#include "engine/cli/option_checks.h"
+#include "engine/cli/output.h"
 #include "geometry/input_error.h"
 
 namespace shelfplan::cli {
@@ -14,11 +16,12 @@ std::vector<CommandInfo>& command_registry() {
 namespace {
 
 void add_common_options(CLI::App& sub, CommonOptions& o) {
-  sub.add_option("--json", o.json_path, "Write the machine-readable result to FILE")
-      ->type_name("FILE");
-  sub.add_option("--seed", o.seed, "Random seed (the same seed gives the same result)");
+  add_output_file(sub, "--json", o.json_path, "Write the machine-readable result to FILE");
+  sub.add_option("--seed", o.seed, "Random seed (the same seed gives the same result)")
+      ->check(unsigned_integer());
   sub.add_option("--solver", o.solver,
-                 "Optimisation backend (see `shelfplan solvers`); default: the problem's, else ipopt");
+                 "Optimisation backend (see `shelfplan solvers`); default: the problem's, else ipopt")
+      ->check(known_solver());
   sub.add_flag("--quiet,-q", o.quiet, "No progress output on stderr");
 }
 
@@ -58,6 +61,8 @@ int run_main(int argc, char** argv) {
     if (!sub->parsed()) continue;
     common.seed_given = sub->count("--seed") > 0;
     try {
+      // Every declared output is checked before the command reads or writes anything.
+      output_plan(*sub).validate();
       return cmd->run(common);
     } catch (const InputError& e) {
       std::cerr << "error: " << e.what() << std::endl;

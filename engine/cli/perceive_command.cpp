@@ -3,9 +3,9 @@
 // the ground truth. The logic lives in geometry/ (perception_eval.h); this file parses and
 // prints.
 #include <cstdio>
-#include <filesystem>
 
 #include "engine/cli/command.h"
+#include "engine/cli/option_checks.h"
 #include "engine/cli/output.h"
 #include "engine/task_problem.h"
 #include "geometry/image_io.h"
@@ -24,9 +24,9 @@ class PerceiveCommand : public Command {
     app.add_option("--noise", noise_,
                    "Depth noise sigma in metres (default: the task's perception_noise; 0 = "
                    "no noise and no dropout)")
-        ->check(CLI::NonNegativeNumber);
-    app.add_option("--ply", ply_path_, "Write the fused cloud coloured by estimated segment");
-    app.add_option("--png", png_dir_,
+        ->check(number_in(0, kMaxDepthNoiseSigma));
+    add_output_file(app, "--ply", ply_path_, "Write the fused cloud coloured by estimated segment");
+    add_output_directory(app, "--png", png_dir_,
                    "Write depth_<camera>.png, truth_<camera>.png and segments_<camera>.png here");
   }
 
@@ -38,11 +38,6 @@ class PerceiveCommand : public Command {
     noise.sigma = sigma;
     if (sigma <= 0) noise = DepthNoise::none();
     const uint64_t seed = common.seed_given ? common.seed : task.seed;
-    if (!png_dir_.empty()) {
-      std::error_code ec;
-      std::filesystem::create_directories(png_dir_, ec);
-      if (ec) throw InputError(png_dir_, 0, 0, "--png", "cannot create directory: " + ec.message());
-    }
     progress.line("rendering " + task.name + " with 3 cameras, noise " + std::to_string(sigma) +
                   " m");
     const Primitive& truth = task.object.primitive;
@@ -90,6 +85,7 @@ class PerceiveCommand : public Command {
       progress.line("wrote " + ply_path_);
     }
     if (!png_dir_.empty()) {
+      ensure_output_directory(png_dir_, "--png");
       const auto segments = cloud_labels_to_images(obs.images, r.labels);
       for (size_t i = 0; i < obs.images.size(); ++i) {
         const DepthImage& img = obs.images[i];

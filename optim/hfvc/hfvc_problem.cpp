@@ -1,10 +1,10 @@
 #include "optim/hfvc/hfvc_problem.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "geometry/contact_grid.h"
 #include "geometry/scene_yaml.h"
-#include "optim/solver_registry.h"
 
 namespace shelfplan {
 namespace {
@@ -87,7 +87,7 @@ void read_options(const YamlMap& m, HfvcOptions* o) {
   m.finish();
 }
 
-HfvcProblemFile from_document(const YamlDocument& doc) {
+HfvcProblemFile from_document(const YamlDocument& doc, const std::vector<std::string>& known_solvers) {
   const YamlMap root(doc.root, doc.file, "");
   HfvcProblemFile f;
   f.file = doc.file;
@@ -124,9 +124,10 @@ HfvcProblemFile from_document(const YamlDocument& doc) {
   }
   if (root.has("solver")) {
     const std::string s = root.string("solver");
-    if (s != "auto" && !find_solver(s)) {
+    if (s != "auto" && std::find(known_solvers.begin(), known_solvers.end(), s) ==
+                           known_solvers.end()) {
       std::string names;
-      for (const std::string& n : solver_names()) names += (names.empty() ? "" : ", ") + n;
+      for (const std::string& n : known_solvers) names += (names.empty() ? "" : ", ") + n;
       root.fail("solver", "unknown solver '" + s + "' (known: " + names + ")");
     }
     f.options.solver = s;
@@ -143,12 +144,14 @@ HfvcProblemFile from_document(const YamlDocument& doc) {
 
 }  // namespace
 
-HfvcProblemFile load_hfvc_problem(const std::string& path) {
-  return from_document(load_yaml_file(path));
+HfvcProblemFile load_hfvc_problem(const std::string& path,
+                                  const std::vector<std::string>& known_solvers) {
+  return from_document(load_yaml_file(path), known_solvers);
 }
 
-HfvcProblemFile parse_hfvc_problem(const std::string& yaml_text, const std::string& name) {
-  return from_document(load_yaml_string(yaml_text, name));
+HfvcProblemFile parse_hfvc_problem(const std::string& yaml_text, const std::string& name,
+                                   const std::vector<std::string>& known_solvers) {
+  return from_document(load_yaml_string(yaml_text, name), known_solvers);
 }
 
 }  // namespace shelfplan

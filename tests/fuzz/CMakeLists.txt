@@ -4,6 +4,7 @@
 #   build-fuzz/fuzz/task_loader_fuzz -max_total_time=60 tests/fuzz/corpus/task
 set(core_srcs
   ${PROJECT_SOURCE_DIR}/geometry/input_error.cpp ${PROJECT_SOURCE_DIR}/geometry/yaml_fields.cpp
+  ${PROJECT_SOURCE_DIR}/geometry/input_file.cpp
   ${PROJECT_SOURCE_DIR}/geometry/pose.cpp ${PROJECT_SOURCE_DIR}/geometry/primitive.cpp
   ${PROJECT_SOURCE_DIR}/geometry/shelf.cpp ${PROJECT_SOURCE_DIR}/geometry/catalogue.cpp
   ${PROJECT_SOURCE_DIR}/geometry/scene.cpp ${PROJECT_SOURCE_DIR}/geometry/scene_yaml.cpp)
@@ -24,3 +25,11 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/qps_reader_fuzz.cpp)
     ${PROJECT_SOURCE_DIR}/optim/quadratic_program.cpp)
   shelfplan_add_fuzzer(qps_reader_fuzz ${optim_reader_srcs})
 endif()
+
+# The HFVC problem reader, with solver names passed in (no backends linked).
+shelfplan_add_fuzzer(hfvc_problem_fuzz ${PROJECT_SOURCE_DIR}/optim/hfvc/hfvc_problem.cpp
+  ${PROJECT_SOURCE_DIR}/geometry/contact_grid.cpp ${PROJECT_SOURCE_DIR}/optim/solver.cpp
+  ${PROJECT_SOURCE_DIR}/optim/quadratic_program.cpp)
+# The YAML QP reader (the QPS reader has its own target above).
+shelfplan_add_fuzzer(qp_yaml_fuzz ${PROJECT_SOURCE_DIR}/optim/qp_yaml.cpp
+  ${PROJECT_SOURCE_DIR}/optim/quadratic_program.cpp)

@@ -72,7 +72,8 @@ TEST(HfvcSkill, TopContactSlideDragsABoxAlongTheWall) {
       Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   spec.object_pose.translation() << 0.05, 0.285, 0.0365;
   const std::vector<HfvcParameter> params = load_hfvc_parameters(
-      std::string(SHELFPLAN_SOURCE_DIR) + "/problems/execute/demo_hfvc.yaml", spec.object_pose);
+      std::string(SHELFPLAN_SOURCE_DIR) + "/problems/execute/demo_hfvc.yaml", spec.object_pose,
+      spec.object.primitive, spec.shelf);
   const auto it = std::find_if(params.begin(), params.end(), [](const HfvcParameter& p) {
     return p.label == "top-slide-to-the-front";
   });

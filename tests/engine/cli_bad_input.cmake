@@ -1,0 +1,143 @@
+# Regression tests of issue 10 item 4: bad command-line values and bad files are exit 2 with a
+# message naming the option or file:line:column: field, never a signal, a hang or exit 3; output
+# paths are checked before the run, so a failing one leaves nothing written; bench-perception
+# reports failed scenes with exit 1.
+set(dir ${OUT}/shelfplan_cli_bad_input)
+file(REMOVE_RECURSE ${dir})
+file(MAKE_DIRECTORY ${dir})
+set(task ${SRC}/problems/tasks/demo.yaml)
+set(params ${SRC}/problems/execute/demo_hfvc.yaml)
+
+# expect(CODE PATTERN args...): exit code CODE and PATTERN ("" = any) in stderr.
+function(expect code pattern)
+  execute_process(COMMAND ${EXE} ${ARGN} --quiet RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                  ERROR_VARIABLE err TIMEOUT 120)
+  if(NOT "${rc}" STREQUAL "${code}")
+    message(FATAL_ERROR "`shelfplan ${ARGN}` exited ${rc}, expected ${code}\n${out}\n${err}")
+  endif()
+  if(NOT pattern STREQUAL "" AND NOT err MATCHES "${pattern}")
+    message(FATAL_ERROR "`shelfplan ${ARGN}`: stderr does not match '${pattern}':\n${err}")
+  endif()
+endfunction()
+
+# NaN, infinities, huge and negative numbers, zero periods, signed seeds.
+expect(2 "--noise" bench-perception --count 1 --noise nan)
+expect(2 "--noise" bench-perception --count 1 --noise -0.001)
+expect(2 "--noise" perceive ${task} --noise -1)
+expect(2 "--noise" perceive ${task} --noise inf)
+foreach(v nan inf 1e308 -0.01)
+  expect(2 "--noise-position" execute ${task} --skill hfvc --param 1 --params ${params}
+         --noise-position ${v})
+endforeach()
+expect(2 "--noise-rotation" execute ${task} --skill hfvc --param 1 --params ${params}
+       --noise-rotation nan)
+expect(2 "--png-period" execute ${task} --skill hfvc --param 1 --params ${params} --png ${dir}/png
+       --png-period nan)
+if(EXISTS ${dir}/png)
+  message(FATAL_ERROR "--png-period nan created the PNG directory")
+endif()
+expect(2 "--synthesis-period" execute ${task} --skill hfvc --param 1 --params ${params}
+       --synthesis-period 0)
+expect(2 "--synthesis-period" bench-sim --executions 1 --synthesis-period 0)
+expect(2 "--seed" perceive ${task} --seed -1)
+expect(2 "--seed" solve ${task} --seed 18446744073709551616)
+expect(2 "--param" execute ${task} --skill hfvc --param -1 --params ${params})
+expect(2 "--count" bench-perception --count nan)
+
+# Every command validates --solver against the registry.
+foreach(cmd "bench-sim --executions 1" "execute ${task} --skill hfvc --param 1 --params ${params}"
+            "qp ${SRC}/problems/qp/small_lp.yaml" "hfvc ${SRC}/problems/hfvc/box_top_slide.yaml"
+            "perceive ${task}" "solve ${task}")
+  separate_arguments(args UNIX_COMMAND "${cmd}")
+  expect(2 "unknown solver 'gurobi'" ${args} --solver gurobi)
+endforeach()
+
+# A directory (or a FIFO) given as an input file.
+file(MAKE_DIRECTORY ${dir}/a_dir.yaml ${dir}/a_dir.qps)
+expect(2 "a_dir.yaml: is a directory" solve ${dir}/a_dir.yaml)
+expect(2 "a_dir.yaml: is a directory" hfvc ${dir}/a_dir.yaml)
+expect(2 "a_dir.yaml: is a directory" qp ${dir}/a_dir.yaml)
+expect(2 "a_dir.qps: is a directory" qp ${dir}/a_dir.qps)
+expect(2 "a_dir.yaml: is a directory" execute ${task} --skill hfvc --param 0 --params ${dir}/a_dir.yaml)
+
+# YAML: a repeated key and a second document.
+file(READ ${task} demo)
+file(WRITE ${dir}/dup.yaml "${demo}seed: 3\nseed: 4\n")
+expect(2 "dup.yaml:[0-9]+:1: seed: duplicate key" solve ${dir}/dup.yaml)
+file(WRITE ${dir}/two_docs.yaml "${demo}---\nname: other\n")
+expect(2 "two_docs.yaml:[0-9]+:[0-9]+: .*second YAML document" solve ${dir}/two_docs.yaml)
+
+# execute parameter files: contacts off the surface, subgoals outside the shelf.
+file(WRITE ${dir}/off_surface.yaml
+  "hfvc:\n  - contact: {point: [0.0, 0.2, 0.0], normal: [0, 1, 0]}\n    subgoal_offset: {position: [0.05, 0, 0]}\n")
+expect(2 "off_surface.yaml:2:[0-9]+: hfvc\\[0\\].contact: not a contact on the object's surface"
+       execute ${task} --skill hfvc --param 0 --params ${dir}/off_surface.yaml)
+file(WRITE ${dir}/in_wall.yaml
+  "hfvc:\n  - contact: {point: [0.0, 0.0425, 0.0], normal: [0, 1, 0]}\n    subgoal_offset: {position: [0, 0.05, 0]}\n")
+expect(2 "in_wall.yaml:3:[0-9]+: hfvc\\[0\\].subgoal_offset: the subgoal is outside"
+       execute ${task} --skill hfvc --param 0 --params ${dir}/in_wall.yaml)
+
+# Outputs: a symbolic link or a device is refused and left as it is; a bad output is found
+# before anything is written, also when another output was fine.
+file(WRITE ${dir}/target.json "keep\n")
+file(CREATE_LINK ${dir}/target.json ${dir}/link.json SYMBOLIC)
+expect(2 "--json: exists and is a symbolic link" solvers --json ${dir}/link.json)
+if(NOT IS_SYMLINK ${dir}/link.json)
+  message(FATAL_ERROR "--json replaced the symbolic link")
+endif()
+file(READ ${dir}/target.json kept)
+if(NOT kept STREQUAL "keep\n")
+  message(FATAL_ERROR "--json wrote through the symbolic link")
+endif()
+expect(2 "--json: exists and is a character device" solvers --json /dev/null)
+expect(2 "--json: exists and is a directory" solvers --json ${dir})
+expect(2 "--json: directory '.*/missing' does not exist" solvers --json ${dir}/missing/x.json)
+expect(2 "--json" perceive ${task} --ply ${dir}/cloud.ply --png ${dir}/png2
+       --json ${dir}/missing/x.json)
+foreach(f cloud.ply png2)
+  if(EXISTS ${dir}/${f})
+    message(FATAL_ERROR "${f} was written although --json was bad")
+  endif()
+endforeach()
+expect(2 "--log" execute ${task} --skill hfvc --param 1 --params ${params} --json ${dir}/e.json
+       --log ${dir}/link.json)
+expect(2 "--markdown: the same path as --json" bench-solvers ${SRC}/problems/qp/small_lp.yaml
+       --json ${dir}/same.md --markdown ${dir}/same.md)
+expect(2 "--export-qp: exists and is a symbolic link" hfvc ${SRC}/problems/hfvc/box_top_slide.yaml
+       --export-qp ${dir}/link.json)
+expect(2 "--png: .* not a directory" perceive ${task} --png ${dir}/target.json/sub)
+# A read-only directory (root may write anyway, and then the command runs).
+file(MAKE_DIRECTORY ${dir}/ro)
+execute_process(COMMAND chmod 555 ${dir}/ro)
+execute_process(COMMAND ${EXE} solvers --quiet --json ${dir}/ro/x.json RESULT_VARIABLE rc
+                OUTPUT_QUIET ERROR_VARIABLE err)
+if(rc EQUAL 2)
+  if(NOT err MATCHES "cannot create files in directory '.*/ro': Permission denied")
+    message(FATAL_ERROR "read-only directory: dishonest message: ${err}")
+  endif()
+elseif(NOT (rc EQUAL 0 AND EXISTS ${dir}/ro/x.json))
+  message(FATAL_ERROR "read-only directory: exit ${rc}: ${err}")
+endif()
+execute_process(COMMAND chmod 755 ${dir}/ro)
+# Good outputs still work, and leave no temporary or probe files behind.
+expect(0 "" solvers --json ${dir}/good.json)
+file(GLOB leftovers ${dir}/.shelfplan-probe-* ${dir}/.good.json.*)
+if(leftovers)
+  message(FATAL_ERROR "left behind: ${leftovers}")
+endif()
+
+# bench-perception: failed scenes are reported, and the run is exit 1 (noise 3 cm finds no
+# planes); the errors are not printed as zeros.
+execute_process(COMMAND ${EXE} bench-perception --count 2 --noise 0.03 --quiet
+                --json ${dir}/bp.json RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "perception failed on 2 of 2 scenes")
+  message(FATAL_ERROR "bench-perception --noise 0.03 exited ${rc}\n${out}\n${err}")
+endif()
+if(out MATCHES "position error \\(mm\\) +0\\.00")
+  message(FATAL_ERROR "bench-perception printed zero errors for failed scenes:\n${out}")
+endif()
+file(READ ${dir}/bp.json bp)
+if(NOT bp MATCHES "\"median_position_error_mm\": null")
+  message(FATAL_ERROR "bench-perception JSON has errors for failed scenes:\n${bp}")
+endif()
+file(REMOVE_RECURSE ${dir})
