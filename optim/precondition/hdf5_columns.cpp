@@ -12,7 +12,11 @@ H5::Group create_group(H5::Group& parent, const std::string& name) {
   const hid_t id = H5Gcreate2(parent.getId(), name.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT);
   H5Pclose(gcpl);
   if (id < 0) throw H5::GroupIException("create_group", "cannot create group " + name);
-  return H5::Group(id);
+  // The C++ wrapper takes its own reference; drop ours, or the group (and with it the file)
+  // would stay open until the process ends.
+  H5::Group group(id);
+  if (H5Iget_ref(id) > 1) H5Idec_ref(id);
+  return group;
 }
 
 H5::DataSet create_column(H5::Group& group, const std::string& name, const H5::DataType& file_type,

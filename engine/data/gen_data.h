@@ -1,0 +1,81 @@
+#pragma once
+// Data generation for the precondition model (appendix D.1-D.2 of the reference), one shard at
+// a time: random scenes (engine/data/scene_sampler.h), rendered by the virtual cameras and
+// perceived as `shelfplan perceive` does, skill parameters generated from the PERCEIVED
+// primitive (engine/skills), a sample of them executed in Bullet from the same saved start
+// state, each labelled (sim/outcome.h). Records go to the HFVC dataset format of
+// optim/precondition/dataset.h, docs/data.md.
+//
+// Determinism: every scene draws from its own seed, scene_seed(run seed, global scene index),
+// so a scene's records do not depend on the sharding, on --jobs or on what ran before, and a
+// shard's file depends only on the options (write_dataset stores no timestamps).
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "engine/data/scene_sampler.h"
+#include "optim/precondition/dataset.h"
+
+namespace shelfplan {
+
+struct GenDataOptions {
+  uint64_t scenes = 0;  // over all shards
+  uint64_t seed = 0;
+  uint32_t per_scene = 20;  // executions sampled per scene (fewer when it has fewer parameters)
+  uint32_t shard_count = 1;
+  // Share of a scene's executions drawn from pick-and-place parameters (when it has any).
+  double pick_place_fraction = 0.25;
+  double depth_noise = 0.001;  // m, depth noise sigma of the virtual cameras
+  // Points kept per scene: a seeded sample of the perceived object points and of the rest
+  // (shelf and clutter), so a scene costs ~50 kB instead of the ~2 MB of the fused views.
+  uint32_t object_points = 1024, environment_points = 3072;
+  std::string hfvc_solver;  // "" = SkillOptions' default
+  SceneSamplerOptions sampler;
+};
+
+// Everything that determines the data, as one JSON object (shard index excluded): stored in
+// every shard so merge-data can refuse shards of different runs.
+std::string generator_json(const GenDataOptions& options);
+
+struct ShardRange {
+  uint32_t index = 0, count = 1;
+  uint64_t begin = 0, end = 0;  // global scene indices [begin, end)
+};
+// Contiguous, as equal as possible: shard i gets scenes [i*N/K, (i+1)*N/K).
+ShardRange shard_range(uint64_t scenes, uint32_t index, uint32_t count);
+// "shard-00003-of-00016.h5"
+std::string shard_file_name(uint32_t index, uint32_t count);
+// SplitMix64 of the run seed and the scene index.
+uint64_t scene_seed(uint64_t run_seed, uint64_t scene_index);
+
+// Wall-clock cost of the stages of one scene.
+struct SceneTiming {
+  double render_s = 0, perceive_s = 0, parameters_s = 0, execute_s = 0;
+  int executions = 0;
+};
+
+// One scene: its record and the executions tried from it (ExecutionRecord::scene = `row`).
+void generate_scene(const GenDataOptions& options, uint64_t scene_index, uint32_t row,
+                    SceneRecord* scene, std::vector<ExecutionRecord>* executions,
+                    SceneTiming* timing = nullptr);
+
+struct ShardProgress {
+  uint64_t scenes_done = 0, scenes_total = 0;
+  uint64_t executions_done = 0;
+};
+
+struct ShardResult {
+  DatasetStatus status;
+  std::string path;
+  uint64_t scenes = 0, executions = 0, positives = 0;
+  SceneTiming timing;  // summed over the scenes
+  double wall_s = 0, cpu_s = 0;
+};
+
+// Generates shard `index` of options.shard_count and writes it to dir/shard_file_name()
+// atomically (complete or absent). `progress` is called after every scene.
+ShardResult run_shard(const GenDataOptions& options, uint32_t index, const std::string& dir,
+                      const std::function<void(const ShardProgress&)>& progress = {});
+
+}  // namespace shelfplan
