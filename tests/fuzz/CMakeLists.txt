@@ -28,7 +28,8 @@ endif()
 
 # The HFVC problem reader, with solver names passed in (no backends linked).
 shelfplan_add_fuzzer(hfvc_problem_fuzz ${PROJECT_SOURCE_DIR}/optim/hfvc/hfvc_problem.cpp
-  ${PROJECT_SOURCE_DIR}/geometry/contact_grid.cpp ${PROJECT_SOURCE_DIR}/optim/solver.cpp
+  ${PROJECT_SOURCE_DIR}/optim/hfvc/contacts.cpp ${PROJECT_SOURCE_DIR}/geometry/contact_grid.cpp
+  ${PROJECT_SOURCE_DIR}/optim/solver.cpp
   ${PROJECT_SOURCE_DIR}/optim/quadratic_program.cpp)
 # The YAML QP reader (the QPS reader has its own target above).
 shelfplan_add_fuzzer(qp_yaml_fuzz ${PROJECT_SOURCE_DIR}/optim/qp_yaml.cpp
