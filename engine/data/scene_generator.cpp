@@ -1,0 +1,197 @@
+// generate_scene: sample, render, perceive, generate parameters, execute a sample of them.
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+
+#include "engine/data/gen_data.h"
+#include "engine/skills/skill_parameter.h"
+#include "engine/task_problem.h"
+#include "engine/task_world.h"
+#include "geometry/perception.h"
+#include "geometry/perception_eval.h"
+#include "sim/hfvc_skill.h"
+#include "sim/pick_place_skill.h"
+#include "sim/world.h"
+
+namespace shelfplan {
+namespace {
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// k of the indices [0, n), uniformly without replacement, in increasing order.
+std::vector<size_t> sample_indices(size_t n, size_t k, std::mt19937_64& rng) {
+  std::vector<size_t> idx(n);
+  std::iota(idx.begin(), idx.end(), 0);
+  k = std::min(k, n);
+  for (size_t i = 0; i < k; ++i)
+    std::swap(idx[i], idx[std::uniform_int_distribution<size_t>(i, n - 1)(rng)]);
+  idx.resize(k);
+  std::sort(idx.begin(), idx.end());
+  return idx;
+}
+
+// Seeded subsample of the fused cloud: object points and everything else, in cloud order.
+void store_cloud(const Observation& obs, const PerceptionResult& perceived, const GenDataOptions& o,
+                 std::mt19937_64& rng, SceneRecord* s) {
+  const LabelledCloud& cloud = obs.cloud;
+  std::vector<size_t> object, rest;
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    const SegmentLabel l = i < perceived.labels.size() ? perceived.labels[i] : SegmentLabel::kNone;
+    (l == SegmentLabel::kObject ? object : rest).push_back(i);
+  }
+  std::vector<size_t> keep;
+  for (size_t i : sample_indices(object.size(), o.object_points, rng)) keep.push_back(object[i]);
+  for (size_t i : sample_indices(rest.size(), o.environment_points, rng)) keep.push_back(rest[i]);
+  std::sort(keep.begin(), keep.end());
+  s->cloud_points_total = static_cast<uint32_t>(cloud.size());
+  for (size_t i : keep) {
+    s->points.push_back(cloud.points[i].cast<float>());
+    s->segment.push_back(static_cast<uint8_t>(i < perceived.labels.size() ? perceived.labels[i]
+                                                                          : SegmentLabel::kNone));
+    s->truth_segment.push_back(static_cast<uint8_t>(cloud.truth[i]));
+    s->camera.push_back(static_cast<uint8_t>(cloud.camera_index[i]));
+  }
+  for (const DepthImage& img : obs.images) {
+    const Camera& c = img.camera;
+    s->cameras.push_back({c.name, c.pose, c.intrinsics.width, c.intrinsics.height, c.intrinsics.fx,
+                          c.intrinsics.fy, c.intrinsics.cx, c.intrinsics.cy});
+  }
+}
+
+ExecutionRecord execution_record(const SkillParameter& p, const Outcome& out, const Pose& offset,
+                                 const Primitive& truth, uint32_t row, int index) {
+  ExecutionRecord e;
+  e.scene = row;
+  e.skill = to_string(p.kind);
+  e.parameter_index = index;
+  e.type = to_string(p.type);
+  e.subgoal = p.subgoal;
+  if (p.kind == SkillKind::kHfvc) {
+    e.contact_point = p.hfvc.contact_point;
+    e.contact_normal = p.hfvc.contact_normal;
+  } else if (p.pick_place.grasp) {
+    e.grasp = p.pick_place.grasp->object_T_tcp;
+    e.grasp_width = p.pick_place.grasp->width;
+    e.grasp_depth = p.pick_place.grasp->depth;
+  }
+  e.label = out.preconditions_satisfied;
+  e.status = to_string(out.status);
+  for (Fault f : out.faults) e.faults.push_back(to_string(f));
+  e.message = out.message;
+  // The simulator's object frame is the true one; stored in the perceived frame like the
+  // subgoal, so reached and subgoal poses compare directly.
+  e.reached_pose = out.reached_pose * offset;
+  e.add_to_subgoal = out.add_to_subgoal;
+  e.add_start_to_subgoal = add_distance(out.start_pose, out.subgoal, truth.model_points());
+  e.up_axis_angle = out.up_axis_angle;
+  e.sim_time_s = out.sim_time_s;
+  return e;
+}
+
+}  // namespace
+
+void generate_scene(const GenDataOptions& o, uint64_t scene_index, uint32_t row, SceneRecord* s,
+                    std::vector<ExecutionRecord>* executions, SceneTiming* timing) {
+  SceneTiming t;
+  const uint64_t seed = scene_seed(o.seed, scene_index);
+  std::mt19937_64 rng(seed);
+  const SampledScene scene = sample_scene(o.sampler, rng);
+  *s = SceneRecord{};
+  s->scene_index = scene_index;
+  s->seed = seed;
+  s->shelf_type = scene.shelf.type;
+  s->shelf_inner_size = scene.shelf.inner_size;
+  s->shelf_wall_thickness = scene.shelf.wall_thickness;
+  s->shelf_friction = scene.shelf.friction;
+  s->object = scene.object.name;
+  s->object_scale = scene.object.scale;
+  s->object_mass = scene.object.mass;
+  s->region = scene.region;
+  s->near_wall = scene.near_wall;
+  s->axis_aligned = scene.axis_aligned;
+  s->stable_pose = scene.placement.stable_pose;
+  s->true_primitive = scene.object.primitive;
+  s->true_pose = scene.pose;
+
+  // Perception, as `shelfplan perceive` runs it.
+  DepthNoise noise;
+  noise.sigma = o.depth_noise;
+  if (o.depth_noise <= 0) noise = DepthNoise::none();
+  double t0 = now_s();
+  const Observation obs =
+      observe_scene(scene.shelf, scene.object.primitive, scene.pose, noise, rng());
+  t.render_s = now_s() - t0;
+  t0 = now_s();
+  const PerceptionResult perceived = perceive(obs.cloud);
+  t.perceive_s = now_s() - t0;
+  s->perception_status = to_string(perceived.status);
+  s->perceived_primitive = perceived.primitive;
+  s->perceived_pose = perceived.pose;
+  for (const EnvironmentPlane& p : perceived.planes)
+    s->planes.push_back({p.plane.name, p.plane.normal, p.plane.offset});
+  store_cloud(obs, perceived, o, rng, s);
+  const uint64_t execution_seed = rng();  // drawn whatever happens next: seeds stay aligned
+  if (timing) *timing = t;
+  if (perceived.status != PerceptionStatus::kOk) return;
+
+  // Parameters from what the robot perceives.
+  TaskProblem task;
+  task.shelf = scene.shelf;
+  task.object = scene.object;
+  task.start = scene.pose;
+  const WorldSpec spec = task_world_spec(task);
+  SkillContext context;
+  context.primitive = perceived.primitive;
+  context.object_pose = perceived.pose;
+  context.shelf = scene.shelf;
+  context.robot_base = spec.robot_base;
+  t0 = now_s();
+  const ParameterSet set = generate_parameters(context);
+  t.parameters_s = now_s() - t0;
+  std::vector<size_t> hfvc, pick;
+  for (size_t i = 0; i < set.parameters.size(); ++i)
+    (set.parameters[i].kind == SkillKind::kHfvc ? hfvc : pick).push_back(i);
+  s->hfvc_parameters = static_cast<uint32_t>(hfvc.size());
+  s->pick_place_parameters = static_cast<uint32_t>(pick.size());
+
+  // The sample: pick-and-place's share first, HFVC fills the rest (and vice versa).
+  std::mt19937_64 erng(execution_seed);
+  const size_t want_pick = std::min<size_t>(
+      pick.size(), static_cast<size_t>(std::lround(o.per_scene * o.pick_place_fraction)));
+  const size_t want_hfvc = std::min<size_t>(hfvc.size(), o.per_scene - want_pick);
+  const size_t more_pick =
+      std::min<size_t>(pick.size() - want_pick, o.per_scene - want_pick - want_hfvc);
+  std::vector<size_t> chosen;
+  for (size_t i : sample_indices(hfvc.size(), want_hfvc, erng)) chosen.push_back(hfvc[i]);
+  for (size_t i : sample_indices(pick.size(), want_pick + more_pick, erng))
+    chosen.push_back(pick[i]);
+
+  // Every execution starts from the same saved state (bit for bit, sim/world.h).
+  t0 = now_s();
+  World world(spec);
+  const WorldState start = world.save();
+  const Pose offset = scene.pose.inverse() * perceived.pose;  // perceived frame in the true one
+  SkillOptions skill;
+  if (!o.hfvc_solver.empty()) skill.hfvc.solver = o.hfvc_solver;
+  PickPlaceOptions pp;
+  pp.grasps.max_width = skill.max_grasp_width;
+  for (size_t k : chosen) {
+    const SkillParameter& p = set.parameters[k];
+    const SkillParameter run = rebase_parameter(p, perceived.pose, scene.pose);
+    world.restore(start);
+    skill.noise_seed = erng();
+    const Outcome out = p.kind == SkillKind::kHfvc
+                            ? execute_hfvc(world, run.hfvc, skill)
+                            : execute_pick_place(world, run.pick_place, skill, pp);
+    const int index = static_cast<int>(
+        p.kind == SkillKind::kHfvc ? k : k - hfvc.size());  // within its skill's list
+    executions->push_back(execution_record(p, out, offset, scene.object.primitive, row, index));
+  }
+  t.execute_s = now_s() - t0;
+  t.executions = static_cast<int>(chosen.size());
+  if (timing) *timing = t;
+}
+
+}  // namespace shelfplan
