@@ -117,7 +117,7 @@ std::string fig8_script(const DataStats& s, const std::string& png) {
   g << "set terminal pngcairo size 1400,1100 font 'Sans,10'\nset output " << quoted_path(png)
     << "\n";
   g << "set multiplot layout 2,2 title 'Precondition data: success ratio and subgoal ADD "
-       "(satisfied executions); circle area ~ share of the data'\n";
+       "(satisfied executions); circle area proportional to the share of the data'\n";
   g << "set xrange [0:1]\nset xlabel 'precondition success ratio'\nset ylabel 'mean ADD (mm)'\n"
        "set grid\nunset key\n";
   for (const auto& [panel, segs] : s.panels) {
