@@ -36,4 +36,33 @@ std::vector<PickPlaceParameter> load_pick_place_parameters(const std::string& pa
                                                            const Shelf& shelf,
                                                            const GraspOptions& grasps);
 
+// Generated parameter files: what `shelfplan params --json` writes (docs/skills.md), JSON read
+// by yaml-cpp. The parameters are in the perceived object frame (`perceived.pose`); reading
+// rebases them onto the simulated start pose `start` (the object frame the simulator uses),
+// keeping the world contact point and normal, the world grasp pose, the subgoal position and
+// the world rotation from the state to the subgoal (rebase_hfvc, rebase_pick_place).
+struct GeneratedParameter {
+  int index = 0;
+  std::string skill;  // "hfvc" or "pick_place"
+  std::string type;   // D.2 type, e.g. "top_slide", "pick_place"
+  std::string label;
+  int subgoal_index = -1;
+  HfvcParameter hfvc;             // skill == "hfvc"
+  PickPlaceParameter pick_place;  // skill == "pick_place"
+};
+
+// True when the file's root has `format: shelfplan-parameters`. Throws InputError when the
+// file cannot be read or parsed.
+bool is_generated_parameter_file(const std::string& path);
+// Throws InputError (file:line:column: field: message).
+std::vector<GeneratedParameter> load_generated_parameters(const std::string& path,
+                                                          const Pose& start);
+
+// A parameter written in the object frame of pose `from`, expressed in that of pose `to` (the
+// same object, its axes labelled another way and a few mm off): world contact point, normal
+// and grasp TCP kept; subgoal / placement position kept, its orientation turned by the same
+// world rotation from the state.
+HfvcParameter rebase_hfvc(const HfvcParameter& p, const Pose& from, const Pose& to);
+PickPlaceParameter rebase_pick_place(const PickPlaceParameter& p, const Pose& from, const Pose& to);
+
 }  // namespace shelfplan

@@ -13,6 +13,9 @@ add_test(NAME cli.bad_input_exit_code COMMAND ${CMAKE_COMMAND}
 add_test(NAME cli.execute_png COMMAND ${CMAKE_COMMAND}
   -DEXE=$<TARGET_FILE:shelfplan> -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/engine/cli_execute_png.cmake)
+add_test(NAME cli.params_execute_roundtrip COMMAND ${CMAKE_COMMAND}
+  -DEXE=$<TARGET_FILE:shelfplan> -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/engine/cli_params.cmake)
 
 if(SHELFPLAN_BUILD_BENCH)
   add_subdirectory(bench)

@@ -3,6 +3,7 @@
 // (docs/sim.md). Both skills write the same JSON keys; each adds a few of its own.
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "engine/cli/command.h"
 #include "engine/cli/output.h"
@@ -21,11 +22,15 @@ class ExecuteCommand : public Command {
  public:
   void configure(CLI::App& app) override {
     app.add_option("task", path_, "Task problem file (its start state is simulated)")->required();
-    app.add_option("--skill", skill_, "hfvc or pick-place")
-        ->check(CLI::IsMember({"hfvc", "pick-place"}))
-        ->required();
+    app.add_option("--skill", skill_,
+                   "hfvc or pick-place (optional for a file written by `shelfplan params`, "
+                   "whose records name their skill)")
+        ->check(CLI::IsMember({"hfvc", "pick-place"}));
     app.add_option("--param", index_, "Index of the parameter in --params")->required();
-    app.add_option("--params", params_, "Skill parameter file (docs/sim.md)")->required();
+    app.add_option("--params", params_,
+                   "Skill parameter file (docs/sim.md), or the JSON `shelfplan params --json` "
+                   "writes (docs/skills.md)")
+        ->required();
     app.add_option("--log", log_, "CSV time series of poses, forces, torques");
     app.add_option("--png", png_,
                    "Directory for PNG frames (frame_00000.png, ...: two shaded views, subgoal "
@@ -57,24 +62,48 @@ class ExecuteCommand : public Command {
     Outcome out;
     std::string label;
     nlohmann::json extra = nlohmann::json::object();
+    // A generated file (`shelfplan params --json`): one list, each record names its skill and
+    // is rebased from the perceived object frame onto the simulated start pose.
+    std::optional<GeneratedParameter> generated;
+    if (is_generated_parameter_file(params_)) {
+      const std::vector<GeneratedParameter> all = load_generated_parameters(params_, task.start);
+      check_index(all.size());
+      generated = all[static_cast<size_t>(index_)];
+      const std::string skill = generated->skill == "hfvc" ? "hfvc" : "pick-place";
+      if (!skill_.empty() && skill_ != skill)
+        throw InputError(params_, 0, 0, "--skill",
+                         "parameter " + std::to_string(index_) + " is a " + skill +
+                             " parameter, not " + skill_);
+      skill_ = skill;
+      extra["parameter_type"] = generated->type;
+      extra["subgoal_index"] = generated->subgoal_index;
+    } else if (skill_.empty()) {
+      throw InputError(params_, 0, 0, "--skill",
+                       "required for a hand-written parameter file (hfvc or pick-place)");
+    }
     if (skill_ == "hfvc") {
-      const std::vector<HfvcParameter> params = load_hfvc_parameters(params_, task.start);
-      check_index(params.size());
-      label = params[static_cast<size_t>(index_)].label;
+      const std::vector<HfvcParameter> params =
+          generated ? std::vector<HfvcParameter>{generated->hfvc}
+                    : load_hfvc_parameters(params_, task.start);
+      const size_t k = generated ? 0 : static_cast<size_t>(index_);
+      if (!generated) check_index(params.size());
+      label = params[k].label;
       Progress(common.quiet).line("executing " + label);
-      out = execute_hfvc(world, params[static_cast<size_t>(index_)], options, &log);
+      out = execute_hfvc(world, params[k], options, &log);
       extra["hfvc_solver"] = options.hfvc.solver;
     } else {
       PickPlaceOptions pp;
       pp.grasps.max_width = options.max_grasp_width;
       const std::vector<PickPlaceParameter> params =
-          load_pick_place_parameters(params_, spec.object.primitive, spec.shelf, pp.grasps);
-      check_index(params.size());
-      label = params[static_cast<size_t>(index_)].label;
+          generated
+              ? std::vector<PickPlaceParameter>{generated->pick_place}
+              : load_pick_place_parameters(params_, spec.object.primitive, spec.shelf, pp.grasps);
+      const size_t k = generated ? 0 : static_cast<size_t>(index_);
+      if (!generated) check_index(params.size());
+      label = params[k].label;
       Progress(common.quiet).line("executing " + label);
       PickPlaceReport report;
-      out = execute_pick_place(world, params[static_cast<size_t>(index_)], options, pp, &log,
-                               &report);
+      out = execute_pick_place(world, params[k], options, pp, &log, &report);
       extra["hfvc_solver"] = nullptr;  // the hfvc path's keys, all of them
       extra["grasp"] = report.grasp ? nlohmann::json(report.grasp->label) : nlohmann::json();
       extra["grasps_tried"] = report.grasps_tried;

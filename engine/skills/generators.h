@@ -1,0 +1,28 @@
+#pragma once
+// Internal to engine/skills: the two parameter generators behind generate_parameters() and the
+// per-primitive cache they share.
+#include <vector>
+
+#include "engine/skills/reach_check.h"
+#include "engine/skills/skill_parameter.h"
+#include "geometry/contact_grid.h"
+
+namespace shelfplan {
+
+// What depends only on the primitive (and the grasp options): computed once per primitive.
+struct PrimitiveData {
+  Primitive primitive;
+  GraspOptions grasp_options;
+  std::vector<SurfacePoint> grid;  // contact_grid(primitive)
+  std::vector<Grasp> grasps;       // antipodal_grasps(primitive, grasp_options)
+};
+
+// The cached data for this primitive (per thread; recomputed when the primitive changes).
+const PrimitiveData& primitive_data(const Primitive& primitive, const GraspOptions& grasps);
+
+void add_hfvc_parameters(const SkillContext& context, const ParameterOptions& options,
+                         const PrimitiveData& data, ReachChecker& reach, ParameterSet* set);
+void add_pick_place_parameters(const SkillContext& context, const ParameterOptions& options,
+                               const PrimitiveData& data, ReachChecker& reach, ParameterSet* set);
+
+}  // namespace shelfplan

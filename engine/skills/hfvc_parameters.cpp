@@ -1,0 +1,87 @@
+// HFVC parameters: kept subgoals x contact points with a feasible pre-contact (appendix B.1).
+#include <cstdio>
+
+#include "engine/skills/generators.h"
+#include "engine/skills/subgoals.h"
+
+namespace shelfplan {
+
+void add_hfvc_parameters(const SkillContext& ctx, const ParameterOptions& o,
+                         const PrimitiveData& data, ReachChecker& reach, ParameterSet* set) {
+  // Subgoals.
+  int duplicates = 0;
+  const std::vector<PoseCandidate> candidates =
+      hfvc_subgoal_candidates(ctx.primitive, ctx.object_pose, o.hfvc, &duplicates);
+  set->hfvc_subgoal_candidates += static_cast<int>(candidates.size()) + duplicates;
+  if (duplicates) set->filtered[FilterReason::kSubgoalSymmetricDuplicate] += duplicates;
+  std::vector<int> kept;  // indices into set->subgoals
+  for (const PoseCandidate& c : candidates) {
+    Pose pose = c.pose;
+    const ShelfFit fit = fit_in_shelf(ctx.shelf, ctx.primitive, o.hfvc.wall_snap, 0.0, &pose);
+    if (fit != ShelfFit::kInside) {
+      const FilterReason why = fit == ShelfFit::kIntersects ? FilterReason::kSubgoalIntersectsShelf
+                                                            : FilterReason::kSubgoalOffFloor;
+      ++set->filtered[why];
+      set->rejected_poses.push_back({SkillKind::kHfvc, c.pose, c.label, why});
+      continue;
+    }
+    SubgoalPose s;
+    s.kind = SkillKind::kHfvc;
+    s.pose = pose;
+    s.label = c.label;
+    s.changes_stable_pose = c.changes_stable_pose;
+    kept.push_back(static_cast<int>(set->subgoals.size()));
+    set->subgoals.push_back(s);
+  }
+  set->hfvc_subgoals_kept += static_cast<int>(kept.size());
+
+  // Contact points: the pre-contact hand pose does not depend on the subgoal.
+  struct Contact {
+    int index;
+    Eigen::Vector3d point, normal;
+    Eigen::VectorXd q;
+  };
+  std::vector<Contact> contacts;
+  set->contact_candidates += static_cast<int>(data.grid.size());
+  const Pose& T = ctx.object_pose;
+  for (size_t i = 0; i < data.grid.size(); ++i) {
+    Contact c{static_cast<int>(i), T * data.grid[i].point, T.linear() * data.grid[i].normal, {}};
+    const ReachStatus r = reach.precontact(c.point, c.normal, &c.q);
+    CheckedContact checked{c.index, c.point, c.normal, r == ReachStatus::kOk,
+                           r == ReachStatus::kCollides ? FilterReason::kPrecontactCollides
+                                                       : FilterReason::kPrecontactUnreachable};
+    if (!checked.kept) ++set->filtered[checked.reason];
+    set->contacts.push_back(checked);
+    if (checked.kept) contacts.push_back(std::move(c));
+  }
+  set->contacts_kept += static_cast<int>(contacts.size());
+
+  for (const int s : kept) {
+    SubgoalPose& sg = set->subgoals[static_cast<size_t>(s)];
+    for (const Contact& c : contacts) {
+      const SurfacePoint& sp = data.grid[static_cast<size_t>(c.index)];
+      SkillParameter p;
+      p.kind = SkillKind::kHfvc;
+      p.subgoal = sg.pose;
+      p.subgoal_index = s;
+      p.type =
+          hfvc_type(contact_side(c.normal, o.types), motion_kind(T, sg.pose, c.normal, o.types));
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "hfvc sg%d %s c%d %s", s, sg.label.c_str(), c.index,
+                    sp.face.c_str());
+      p.label = buf;
+      p.hfvc.label = p.label;
+      p.hfvc.contact_point = sp.point;
+      p.hfvc.contact_normal = sp.normal;
+      p.hfvc.subgoal = sg.pose;
+      p.contact_index = c.index;
+      p.contact_world = c.point;
+      p.normal_world = c.normal;
+      p.q_start = c.q;
+      ++sg.parameters;
+      set->parameters.push_back(std::move(p));
+    }
+  }
+}
+
+}  // namespace shelfplan

@@ -1,0 +1,153 @@
+#include "engine/skills/parameter_render.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "sim/frame_renderer.h"
+#include "sim/panda.h"
+
+namespace shelfplan {
+namespace {
+
+using Rgb = std::array<uint8_t, 3>;
+constexpr Rgb kKept{60, 230, 90}, kToppled{60, 210, 230}, kCollides{235, 60, 50},
+    kUnreachable{245, 160, 40}, kPlacement{90, 140, 255}, kObject{240, 240, 240};
+
+struct Overlay {
+  FrameImage* img;
+  const std::vector<Camera>* cameras;
+  int view_width;
+
+  void put(int view, int u, int v, const Rgb& c) const {
+    if (u < 0 || v < 0 || u >= view_width || v >= img->height) return;
+    uint8_t* p =
+        img->rgb.data() + 3 * (static_cast<size_t>(v) * img->width + view * view_width + u);
+    p[0] = c[0], p[1] = c[1], p[2] = c[2];
+  }
+  bool project(int view, const Eigen::Vector3d& w, Eigen::Vector2d* uv) const {
+    const Camera& cam = (*cameras)[static_cast<size_t>(view)];
+    const Eigen::Vector3d p = cam.pose.inverse() * w;
+    if (p.z() < 0.02) return false;
+    *uv << cam.intrinsics.fx * p.x() / p.z() + cam.intrinsics.cx,
+        cam.intrinsics.fy * p.y() / p.z() + cam.intrinsics.cy;
+    return true;
+  }
+  void segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Rgb& c) const {
+    for (int view = 0; view < static_cast<int>(cameras->size()); ++view) {
+      Eigen::Vector2d ua, ub;
+      if (!project(view, a, &ua) || !project(view, b, &ub)) continue;
+      const int n = std::max(1, static_cast<int>(std::ceil((ub - ua).norm())));
+      if (n > 4 * (view_width + img->height)) continue;
+      for (int k = 0; k <= n; ++k) {
+        const Eigen::Vector2d p = ua + (ub - ua) * (static_cast<double>(k) / n);
+        const int u = static_cast<int>(std::lround(p.x())),
+                  v = static_cast<int>(std::lround(p.y()));
+        put(view, u, v, c), put(view, u + 1, v, c), put(view, u, v + 1, c);
+      }
+    }
+  }
+  void dot(const Eigen::Vector3d& w, int radius, const Rgb& c) const {
+    for (int view = 0; view < static_cast<int>(cameras->size()); ++view) {
+      Eigen::Vector2d uv;
+      if (!project(view, w, &uv)) continue;
+      const int u0 = static_cast<int>(std::lround(uv.x())),
+                v0 = static_cast<int>(std::lround(uv.y()));
+      for (int dv = -radius; dv <= radius; ++dv)
+        for (int du = -radius; du <= radius; ++du)
+          if (du * du + dv * dv <= radius * radius) put(view, u0 + du, v0 + dv, c);
+    }
+  }
+  void outline(const Primitive& prim, const Pose& pose, const Rgb& c) const {
+    if (prim.type == PrimitiveType::kCylinder) {
+      const double r = prim.radius(), h = prim.height();
+      const int n = 24;
+      for (int k = 0; k < n; ++k) {
+        const double a0 = 2 * M_PI * k / n, a1 = 2 * M_PI * (k + 1) / n;
+        for (const double z : {-h / 2, h / 2})
+          segment(pose * Eigen::Vector3d(r * std::cos(a0), r * std::sin(a0), z),
+                  pose * Eigen::Vector3d(r * std::cos(a1), r * std::sin(a1), z), c);
+        if (k % (n / 4) == 0)
+          segment(pose * Eigen::Vector3d(r * std::cos(a0), r * std::sin(a0), -h / 2),
+                  pose * Eigen::Vector3d(r * std::cos(a0), r * std::sin(a0), h / 2), c);
+      }
+      return;
+    }
+    const Eigen::Vector3d e = 0.5 * prim.size;
+    auto corner = [&](int i) {
+      return pose * Eigen::Vector3d((i & 1) ? e.x() : -e.x(), (i & 2) ? e.y() : -e.y(),
+                                    (i & 4) ? e.z() : -e.z());
+    };
+    for (int i = 0; i < 8; ++i)
+      for (const int bit : {1, 2, 4})
+        if (!(i & bit)) segment(corner(i), corner(i | bit), c);
+  }
+};
+
+// The arm leaning back behind the cameras, so that it hides nothing in the shelf.
+Eigen::VectorXd stowed_posture() {
+  Eigen::VectorXd q = panda_ready_posture();
+  q.head(panda::kArmDofs) << 0.0, -1.7, 0.0, -0.2, 0.0, 1.6, 0.785;
+  return q;
+}
+
+}  // namespace
+
+ParameterImages write_parameter_images(const SkillContext& ctx, const ParameterSet& set,
+                                       const std::string& dir, const ParameterImageOptions& o) {
+  ParameterImages out;
+  const RobotModel& model = ctx.robot ? *ctx.robot : panda_model();
+  WorldSpec spec;
+  spec.shelf = ctx.shelf;
+  spec.object.primitive = ctx.primitive;
+  spec.object_pose = ctx.object_pose;
+  spec.robot_base = ctx.robot_base;
+  LogRow row;
+  row.q = stowed_posture();
+  row.object = ctx.object_pose;
+  row.tcp = model.link_pose(ctx.robot_base, row.q, model.link_index(panda::kTcpLink));
+  FrameOptions frame;
+  const std::vector<Camera> cameras =
+      default_frame_cameras(ctx.shelf, ctx.object_pose.translation(), o.width, o.height);
+  const FrameImage base = render_frame(spec, model, row, nullptr, cameras, frame);
+
+  auto write = [&](const std::string& name, FrameImage img) {
+    const std::string path = dir + "/" + name;
+    out.status = write_rgb_png(path, img.width, img.height, img.rgb);
+    if (out.status.ok) out.files.push_back(path);
+    return out.status.ok;
+  };
+  const bool hfvc = set.hfvc_subgoal_candidates > 0 || !set.contacts.empty();
+  if (hfvc) {
+    FrameImage img = base;
+    const Overlay ov{&img, &cameras, o.width};
+    ov.outline(ctx.primitive, ctx.object_pose, kObject);
+    for (const CheckedContact& c : set.contacts) {
+      const Rgb& col = c.kept                                          ? kKept
+                       : c.reason == FilterReason::kPrecontactCollides ? kCollides
+                                                                       : kUnreachable;
+      ov.segment(c.point, c.point + o.normal_length * c.normal, col);
+      ov.dot(c.point, 3, col);
+    }
+    if (!write("hfvc_contacts.png", img)) return out;
+    img = base;
+    for (const RejectedPose& r : set.rejected_poses)
+      if (r.kind == SkillKind::kHfvc) ov.outline(ctx.primitive, r.pose, kCollides);
+    for (const SubgoalPose& s : set.subgoals)
+      if (s.kind == SkillKind::kHfvc)
+        ov.outline(ctx.primitive, s.pose, s.changes_stable_pose ? kToppled : kKept);
+    if (!write("hfvc_subgoals.png", img)) return out;
+  }
+  if (set.placement_candidates > 0) {
+    FrameImage img = base;
+    const Overlay ov{&img, &cameras, o.width};
+    for (const RejectedPose& r : set.rejected_poses)
+      if (r.kind == SkillKind::kPickPlace) ov.outline(ctx.primitive, r.pose, kCollides);
+    for (const SubgoalPose& s : set.subgoals)
+      if (s.kind == SkillKind::kPickPlace) ov.outline(ctx.primitive, s.pose, kPlacement);
+    if (!write("pick_place.png", img)) return out;
+  }
+  return out;
+}
+
+}  // namespace shelfplan

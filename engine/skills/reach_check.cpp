@@ -1,0 +1,222 @@
+#include "engine/skills/reach_check.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/panda.h"
+#include "sim/skill_runner.h"
+
+namespace shelfplan {
+namespace {
+
+const char* const kHandLinks[] = {"panda_link7", "panda_hand", "panda_leftfinger",
+                                  "panda_rightfinger"};
+
+CollisionSolid to_solid(const CollisionShape& c, const std::string& name, const Pose& pose) {
+  switch (c.type) {
+    case CollisionShape::Type::kBox:
+      return CollisionSolid::box(name, pose, c.size);
+    case CollisionShape::Type::kCylinder:
+      return CollisionSolid::cylinder(name, pose, c.size.x(), c.size.z());
+    case CollisionShape::Type::kSphere:
+      return CollisionSolid::capsule(name, pose, c.size.x(), 0);
+  }
+  return CollisionSolid::box(name, pose, c.size);
+}
+
+Eigen::VectorXd posture_with_fingers(double per_finger) {
+  Eigen::VectorXd q = panda_ready_posture();
+  q[panda::kFingerDof0] = q[panda::kFingerDof1] = per_finger;
+  return q;
+}
+
+}  // namespace
+
+std::vector<Pose> precontact_hand_poses(const Eigen::Vector3d& point, const Eigen::Vector3d& n,
+                                        double offset, double max_tilt) {
+  // The same candidates, in the same order, as sim/hfvc_skill.cpp's precontact_candidates.
+  const Eigen::Vector3d a = -n.normalized();
+  std::vector<Eigen::Vector3d> dirs{a};
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(),
+                        z = Eigen::Vector3d::UnitZ();
+  for (const std::vector<Eigen::Vector3d>& group :
+       {std::vector<Eigen::Vector3d>{-z, x}, std::vector<Eigen::Vector3d>{y, -y}}) {
+    for (const double deg : {20.0, 40.0, 60.0}) {
+      const double t = deg * M_PI / 180;
+      if (t > max_tilt + 1e-9) break;
+      for (const Eigen::Vector3d& u : group) {
+        Eigen::Vector3d w = u - u.dot(a) * a;
+        if (w.norm() < 1e-6) continue;
+        w.normalize();
+        dirs.push_back(std::cos(t) * a + std::sin(t) * w);
+      }
+    }
+  }
+  std::vector<Pose> out;
+  for (const Eigen::Vector3d& d : dirs) {
+    if (d.z() > 0.5 || d.x() < -0.5) continue;  // from below or from behind the shelf's back
+    for (int roll = 0; roll < 4; ++roll) {
+      Pose T = Pose::Identity();
+      T.linear() = frame_from_z(d, roll * M_PI / 2);
+      T.translation() = point - offset * a;
+      out.push_back(T);
+    }
+  }
+  return out;
+}
+
+HandShapes::HandShapes(const RobotModel& model, double per_finger) {
+  const int tcp = model.link_index(panda::kTcpLink);
+  if (tcp < 0) return;
+  const std::vector<Pose> T =
+      model.forward_kinematics(Pose::Identity(), posture_with_fingers(per_finger));
+  const Pose tcp_inv = T[static_cast<size_t>(tcp)].inverse();
+  for (const char* name : kHandLinks) {
+    const int l = model.link_index(name);
+    if (l < 0) continue;
+    const bool finger = std::string(name).find("finger") != std::string::npos;
+    for (const CollisionShape& c : model.link(l).collisions)
+      local_.push_back({to_solid(c, name, tcp_inv * T[static_cast<size_t>(l)] * c.origin), finger});
+  }
+}
+
+std::vector<CollisionSolid> HandShapes::at(const Pose& tcp, bool fingers) const {
+  std::vector<CollisionSolid> out;
+  out.reserve(local_.size());
+  for (const Local& l : local_) {
+    if (l.finger && !fingers) continue;
+    CollisionSolid s = l.solid;
+    s.pose = tcp * l.solid.pose;
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+ReachChecker::ReachChecker(const SkillContext& context, const ReachOptions& reach,
+                           const IkOptions& ik)
+    : context_(context),
+      model_(context.robot ? context.robot : &panda_model()),
+      reach_(reach),
+      ik_(ik),
+      tcp_link_(model_->link_index(panda::kTcpLink)),
+      closed_(*model_, 0.0),
+      open_(*model_, panda::kFingerMax) {
+  shelf_ = shelf_shapes(context.shelf);
+  object_ = {primitive_shape(context.primitive, context.object_pose)};
+  ObjectSpec spec;
+  spec.primitive = context.primitive;
+  checker_ = std::make_unique<CollisionChecker>(*model_, context.robot_base, context.shelf, spec,
+                                                context.object_pose);
+  ik_.seeds = reach.ik_seeds;
+  ik_.random_seed = 1;
+  // Joint 2's axis passes through link 2's origin; from there to link 7's origin the arm is at
+  // most as long as the sum of the joint offsets in between.
+  const std::vector<Pose> T = model_->forward_kinematics(context.robot_base, panda_ready_posture());
+  const int l2 = model_->link_index("panda_link2"), l7 = model_->link_index("panda_link7");
+  if (l2 >= 0 && l7 >= 0 && tcp_link_ >= 0) {
+    shoulder_ = T[static_cast<size_t>(l2)].translation();
+    double sum = 0;
+    for (int l = l7; l != l2 && l >= 0; l = model_->link(l).parent)
+      sum += model_->link(l).joint_origin.translation().norm();
+    reach_bound_ = sum + 1e-3;
+    link7_in_tcp_ =
+        T[static_cast<size_t>(tcp_link_)].inverse() * T[static_cast<size_t>(l7)].translation();
+  }
+}
+
+ReachChecker::~ReachChecker() = default;
+
+bool ReachChecker::hand_free(const Pose& tcp, const HandShapes& hand, bool with_object,
+                             bool fingers) const {
+  CollisionRequest req;
+  req.compute_distance = false;
+  const std::vector<CollisionSolid> h = hand.at(tcp, fingers);
+  if (check_collision(h, shelf_, req).in_collision) return false;
+  return !with_object || !check_collision(h, object_, req).in_collision;
+}
+
+bool ReachChecker::entry_free(const Pose& tcp, const HandShapes& hand, bool with_object) const {
+  // SkillRunner::plan_approach: the same orientation in front of the opening, then straight in.
+  const double front = -context_.shelf.depth() / 2 - reach_.entry_clearance;
+  const double x0 = std::min(tcp.translation().x(), front);
+  const double len = tcp.translation().x() - x0;
+  const int steps = static_cast<int>(std::ceil(len / reach_.entry_step));
+  for (int k = 1; k < steps; ++k) {  // k = 0 is outside the shelf, k = steps the goal
+    Pose T = tcp;
+    T.translation().x() = x0 + len * k / steps;
+    if (!hand_free(T, hand, with_object, true)) return false;
+  }
+  return true;
+}
+
+bool ReachChecker::within_reach(const Pose& tcp) const {
+  return (tcp * link7_in_tcp_ - shoulder_).norm() <= reach_bound_;
+}
+
+ReachStatus ReachChecker::solve(const Pose& tcp, double per_finger, int mode, double finger_margin,
+                                Eigen::VectorXd* q) {
+  if (tcp_link_ < 0 || !within_reach(tcp)) return ReachStatus::kUnreachable;
+  const double m = reach_.collision_margin;
+  const CollisionChecker& c = *checker_;
+  std::function<bool(const Eigen::VectorXd&)> accept;
+  if (mode == 0) {
+    accept = [&](const Eigen::VectorXd& x) { return !c.check(x, m, true).collides; };
+  } else if (mode == 1) {
+    accept = [&](const Eigen::VectorXd& x) {
+      return !c.check(x, m, true, false).collides && !c.check(x, finger_margin, true).collides;
+    };
+  } else {
+    accept = [&](const Eigen::VectorXd& x) { return !c.check(x, m, false).collides; };
+  }
+  const Eigen::VectorXd posture = posture_with_fingers(per_finger);
+  ++ik_calls_;
+  const IkResult r =
+      solve_ik(*model_, context_.robot_base, tcp_link_, tcp, posture, posture, ik_, accept);
+  if (r.ok()) {
+    if (q) *q = r.q;
+    return ReachStatus::kOk;
+  }
+  return r.status == IkStatus::kRejected ? ReachStatus::kCollides : ReachStatus::kUnreachable;
+}
+
+ReachStatus ReachChecker::precontact(const Eigen::Vector3d& point, const Eigen::Vector3d& normal,
+                                     Eigen::VectorXd* q) {
+  const std::vector<Pose> poses =
+      precontact_hand_poses(point, normal, reach_.precontact_offset, reach_.max_approach_tilt);
+  bool any_free = false, any_rejected = false;
+  int tried = 0;
+  // Poses come in fours (rolls 0, 90, 180, 270 deg of one hand axis). Rolls 180 deg apart differ
+  // only in joint 7, so when the arm collided at roll r it collides at r + 180 too: skip it.
+  std::vector<ReachStatus> status(poses.size(), ReachStatus::kUnreachable);
+  for (size_t i = 0; i < poses.size() && tried < reach_.max_ik_poses; ++i) {
+    const Pose& T = poses[i];
+    if (!hand_free(T, closed_, true, true) || !entry_free(T, closed_, true)) {
+      status[i] = ReachStatus::kCollides;
+      continue;
+    }
+    any_free = true;
+    if (i % 4 >= 2 && status[i - 2] == ReachStatus::kCollides) continue;
+    ++tried;
+    status[i] = solve(T, 0.0, 0, 0, q);
+    if (status[i] == ReachStatus::kOk) return ReachStatus::kOk;
+    any_rejected = any_rejected || status[i] == ReachStatus::kCollides;
+  }
+  if (!any_free || any_rejected) return ReachStatus::kCollides;
+  return ReachStatus::kUnreachable;
+}
+
+ReachStatus ReachChecker::grasp(const Pose& pregrasp_tcp, const Pose& grasp_tcp,
+                                double finger_margin, Eigen::VectorXd* q) {
+  if (!hand_free(pregrasp_tcp, open_, true, true) || !entry_free(pregrasp_tcp, open_, true) ||
+      !hand_free(grasp_tcp, open_, true, true))
+    return ReachStatus::kCollides;
+  return solve(grasp_tcp, panda::kFingerMax, 1, finger_margin, q);
+}
+
+ReachStatus ReachChecker::place(const Pose& place_tcp, const Pose& post_tcp, Eigen::VectorXd* q) {
+  if (!hand_free(place_tcp, open_, false, true) || !hand_free(post_tcp, open_, false, true))
+    return ReachStatus::kCollides;
+  return solve(place_tcp, panda::kFingerMax, 2, 0, q);
+}
+
+}  // namespace shelfplan

@@ -1,0 +1,374 @@
+// engine/skills: parameter generation on hand-checked scenes (issue 11, items 1-3 and 11).
+#include "engine/skills/skill_parameter.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "engine/skills/parameter_file.h"
+#include "engine/skills/subgoals.h"
+#include "engine/task_world.h"
+#include "geometry/collision.h"
+#include "geometry/contact_grid.h"
+#include "geometry/scene.h"
+#include "sim/skill_parameters.h"
+
+namespace shelfplan {
+namespace {
+
+Pose yawed(double x, double y, double z, double yaw_deg = 0) {
+  return make_pose(
+      {x, y, z},
+      Eigen::AngleAxisd(yaw_deg * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix());
+}
+
+SkillContext context(const Primitive& p, const Pose& pose, const Shelf& shelf = {}) {
+  SkillContext c;
+  c.primitive = p;
+  c.object_pose = pose;
+  c.shelf = shelf;
+  c.robot_base = robot_base_pose(RobotSettings{});
+  return c;
+}
+
+std::set<std::string> subgoal_labels(const ParameterSet& s, SkillKind kind) {
+  std::set<std::string> out;
+  for (const SubgoalPose& g : s.subgoals)
+    if (g.kind == kind) out.insert(g.label);
+  return out;
+}
+
+int filtered(const ParameterSet& s, FilterReason r) {
+  const auto it = s.filtered.find(r);
+  return it == s.filtered.end() ? 0 : it->second;
+}
+
+int filtered_unit(const ParameterSet& s, const std::string& unit) {
+  int n = 0;
+  for (const auto& [r, k] : s.filtered) n += unit == unit_of(r) ? k : 0;
+  return n;
+}
+
+// Every kept subgoal and placement rests on the floor inside the shelf's free space, touching
+// the walls at most.
+void expect_subgoals_free(const SkillContext& c, const ParameterSet& s) {
+  for (const SubgoalPose& g : s.subgoals) {
+    SCOPED_TRACE(g.label);
+    const CollisionResult r = check_object_shelf(c.shelf, c.primitive, g.pose);
+    EXPECT_FALSE(r.in_collision) << r.shape_b << " penetration " << r.penetration_depth;
+    EXPECT_EQ(placement_violation(c.shelf, c.primitive, g.pose, 1e-6), "");
+    const double rest = c.primitive.support(g.pose.linear().transpose() * Eigen::Vector3d::UnitZ());
+    EXPECT_NEAR(g.pose.translation().z(), rest, 1e-9);
+  }
+}
+
+void expect_counts_consistent(const ParameterSet& s) {
+  EXPECT_EQ(s.count(SkillKind::kHfvc), s.hfvc_subgoals_kept * s.contacts_kept);
+  EXPECT_EQ(s.hfvc_subgoal_candidates, s.hfvc_subgoals_kept + filtered_unit(s, "subgoal"));
+  EXPECT_EQ(s.contact_candidates, s.contacts_kept + filtered_unit(s, "contact"));
+  EXPECT_EQ(s.grasp_candidates, s.grasps_kept + filtered_unit(s, "grasp"));
+  EXPECT_EQ(s.placement_candidates, s.placements_kept + filtered_unit(s, "placement"));
+  int by_type = 0;
+  for (const auto& [t, n] : s.by_type) by_type += n;
+  EXPECT_EQ(by_type, static_cast<int>(s.parameters.size()));
+  std::vector<int> per_subgoal(s.subgoals.size(), 0);
+  for (const SkillParameter& p : s.parameters) {
+    ASSERT_GE(p.subgoal_index, 0);
+    ASSERT_LT(p.subgoal_index, static_cast<int>(s.subgoals.size()));
+    EXPECT_TRUE(p.subgoal.isApprox(s.subgoals[static_cast<size_t>(p.subgoal_index)].pose, 0));
+    EXPECT_EQ(p.kind, s.subgoals[static_cast<size_t>(p.subgoal_index)].kind);
+    ++per_subgoal[static_cast<size_t>(p.subgoal_index)];
+  }
+  for (size_t i = 0; i < s.subgoals.size(); ++i)
+    EXPECT_EQ(per_subgoal[i], s.subgoals[i].parameters);
+}
+
+// A 5 x 10 x 8 cm box with its back face on the back wall, in the middle of the width.
+SkillContext box_at_back_wall() {
+  const Shelf shelf;
+  return context(Primitive::cuboid(0.05, 0.10, 0.08), yawed(shelf.depth() / 2 - 0.025, 0, 0.04));
+}
+
+TEST(SkillParameters, BoxAgainstTheBackWallHasNoSubgoalIntoTheWall) {
+  const SkillContext c = box_at_back_wall();
+  ParameterOptions o;
+  o.skills = SkillSelection::kHfvc;
+  const ParameterSet s = generate_parameters(c, o);
+  ASSERT_EQ(s.status, ParameterStatus::kOk) << s.message;
+  EXPECT_EQ(s.hfvc_subgoal_candidates, 16);
+  // Into the wall: the three +x translations, the +-y slides turned by 30 deg (their corners
+  // swing 2 cm into the wall) and the topple backwards.
+  EXPECT_EQ(subgoal_labels(s, SkillKind::kHfvc),
+            (std::set<std::string>{"-x", "-x/rot-30", "-x/rot+30", "+y", "-y", "topple-x",
+                                   "topple+y", "topple-y"}));
+  EXPECT_EQ(filtered(s, FilterReason::kSubgoalIntersectsShelf), 8);
+  for (const SubgoalPose& g : s.subgoals) {
+    Eigen::Vector3d lo, hi;
+    world_bounds(c.primitive, g.pose, &lo, &hi);
+    EXPECT_LE(hi.x(), c.shelf.depth() / 2 + 1e-9) << g.label;
+  }
+  expect_subgoals_free(c, s);
+  // The face on the wall and the face on the floor cannot be touched.
+  const std::vector<SurfacePoint> grid = contact_grid(c.primitive);
+  for (const CheckedContact& k : s.contacts) {
+    const std::string& face = grid[static_cast<size_t>(k.index)].face;
+    if (face == "x+" || face == "z-") {
+      EXPECT_FALSE(k.kept) << face;
+      EXPECT_EQ(k.reason, FilterReason::kPrecontactCollides) << face;
+    }
+  }
+  for (const SkillParameter& p : s.parameters) {
+    EXPECT_LT(p.normal_world.x(), 0.5) << p.label;   // nothing pushes from behind
+    EXPECT_GT(p.normal_world.z(), -0.5) << p.label;  // nor from below
+  }
+  expect_counts_consistent(s);
+}
+
+TEST(SkillParameters, TopContactOnAOneCentimetreBoxIsReachable) {
+  const SkillContext c = context(Primitive::cuboid(0.10, 0.10, 0.01), yawed(0, 0, 0.005));
+  ParameterOptions o;
+  o.skills = SkillSelection::kHfvc;
+  const ParameterSet s = generate_parameters(c, o);
+  ASSERT_EQ(s.status, ParameterStatus::kOk) << s.message;
+  const std::vector<SurfacePoint> grid = contact_grid(c.primitive);
+  int top_kept = 0;
+  for (const CheckedContact& k : s.contacts)
+    top_kept += grid[static_cast<size_t>(k.index)].face == "z+" && k.kept;
+  EXPECT_GE(top_kept, 1);
+  bool top_slide = false;
+  for (const SkillParameter& p : s.parameters) top_slide |= p.type == ParameterType::kTopSlide;
+  EXPECT_TRUE(top_slide);
+}
+
+TEST(SkillParameters, CountsPerKindInTheOpenMiddle) {
+  const SkillContext c = context(Primitive::cuboid(0.05, 0.07, 0.09), yawed(-0.05, 0.0, 0.045));
+  const ParameterSet s = generate_parameters(c);
+  ASSERT_EQ(s.status, ParameterStatus::kOk) << s.message;
+  // Free all round: all 16 subgoals stay; the bottom face's 4 points cannot be reached.
+  EXPECT_EQ(s.hfvc_subgoal_candidates, 16);
+  EXPECT_EQ(s.hfvc_subgoals_kept, 16);
+  EXPECT_EQ(s.contact_candidates, kCuboidGridPoints);
+  EXPECT_LE(s.contacts_kept, kCuboidGridPoints - 4);
+  EXPECT_GE(s.contacts_kept, 8);
+  const ParameterOptions defaults;
+  EXPECT_GT(s.count(SkillKind::kPickPlace), 0);
+  EXPECT_LE(s.count(SkillKind::kPickPlace),
+            defaults.pick_place.grasps_per_placement * s.placements_kept);
+  EXPECT_GE(s.count(SkillKind::kPickPlace), s.placements_kept);
+  // Grid 3 x 5 positions x (3 planar rotations + 4 topples).
+  EXPECT_EQ(s.placement_candidates, 3 * 5 * 7);
+  expect_counts_consistent(s);
+  expect_subgoals_free(c, s);
+  for (const SkillParameter& p : s.parameters) {
+    if (p.kind != SkillKind::kPickPlace) continue;
+    ASSERT_TRUE(p.pick_place.grasp.has_value());
+    EXPECT_EQ(p.type, ParameterType::kPickPlace);
+    EXPECT_TRUE(p.pick_place.placement.isApprox(p.subgoal, 0));
+  }
+}
+
+TEST(SkillParameters, UprightCylinderToppleAboutTheWallAxes) {
+  const Primitive can = Primitive::cylinder(0.033, 0.10);
+  const Pose upright = yawed(0, 0, 0.05, 17);
+  const std::vector<PoseCandidate> t = toppled_poses(can, upright);
+  ASSERT_EQ(t.size(), 4u);
+  std::set<std::string> labels;
+  for (const PoseCandidate& c : t) {
+    labels.insert(c.label);
+    EXPECT_TRUE(c.changes_stable_pose);
+    // Lying: axis horizontal and along a shelf axis (x for toppling along x, ...).
+    const Eigen::Vector3d axis = c.pose.linear().col(2);
+    EXPECT_NEAR(axis.z(), 0, 1e-9);
+    EXPECT_NEAR(std::max(std::abs(axis.x()), std::abs(axis.y())), 1, 1e-9);
+    EXPECT_NEAR(c.pose.translation().z(), 0.033, 1e-9);
+    // Over the rim: the centroid moves by radius + half height.
+    EXPECT_NEAR((c.pose.translation() - upright.translation()).head<2>().norm(), 0.033 + 0.05,
+                1e-9);
+  }
+  EXPECT_EQ(labels, (std::set<std::string>{"topple+x", "topple-x", "topple+y", "topple-y"}));
+  // Through the generator: 4 slides + 4 topples; the 8 turned slides are the same shape.
+  const ParameterSet s = generate_parameters(context(can, upright), {});
+  EXPECT_EQ(s.hfvc_subgoal_candidates, 16);
+  EXPECT_EQ(filtered(s, FilterReason::kSubgoalSymmetricDuplicate), 8);
+  EXPECT_EQ(s.hfvc_subgoals_kept, 8);
+  EXPECT_EQ(s.contact_candidates, kCylinderGridPoints);
+}
+
+TEST(SkillParameters, LyingCylinderStandsUpOnEitherCap) {
+  const Primitive can = Primitive::cylinder(0.033, 0.10);
+  Placement lying;
+  lying.stable_pose = "side";
+  lying.yaw = 30 * M_PI / 180;
+  const Pose pose = placement_pose(can, lying);
+  const std::vector<PoseCandidate> t = toppled_poses(can, pose);
+  ASSERT_EQ(t.size(), 2u);
+  const Eigen::Vector3d axis = pose.linear().col(2);
+  for (const PoseCandidate& c : t) {
+    EXPECT_NEAR(std::abs(c.pose.linear().col(2).z()), 1, 1e-9);  // upright
+    EXPECT_NEAR(c.pose.translation().z(), 0.05, 1e-9);
+    const Eigen::Vector3d move = c.pose.translation() - pose.translation();
+    EXPECT_NEAR(std::abs(move.dot(axis)), 0.05 + 0.033, 1e-9);  // along its own axis
+    EXPECT_NEAR(move.head<2>().norm(), 0.05 + 0.033, 1e-9);
+  }
+  const ParameterSet s = generate_parameters(context(can, pose), {});
+  EXPECT_EQ(s.hfvc_subgoal_candidates, 14);  // 12 + 2, no duplicates: turning a lying can moves it
+  EXPECT_EQ(filtered(s, FilterReason::kSubgoalSymmetricDuplicate), 0);
+}
+
+TEST(SkillParameters, KeptSubgoalsAreCollisionFreeInCornersAndOnOpenShelves) {
+  Shelf corner;  // full shelf, box in the back-left corner, turned 20 deg and 2 mm off the walls
+  const Primitive box = Primitive::cuboid(0.06, 0.158, 0.21);
+  Placement p;
+  p.yaw = 20 * M_PI / 180;
+  Eigen::Vector3d lo, hi;
+  world_bounds(box, placement_pose(box, p), &lo, &hi);
+  p.position = {corner.depth() / 2 - hi.x() - 0.002, corner.width() / 2 - hi.y() - 0.002};
+  Shelf open;
+  open.type = "floor";
+  open.walls = ShelfWalls{false, false, false, false};
+  const Primitive can = Primitive::cylinder(0.051, 0.139);
+  for (const SkillContext& c :
+       {context(box, placement_pose(box, p), corner), context(can, yawed(0.1, -0.24, 0.0695), open),
+        context(box, yawed(-0.17, 0.0, 0.105), corner)}) {
+    const ParameterSet s = generate_parameters(c, {});
+    ASSERT_NE(s.status, ParameterStatus::kBadContext) << s.message;
+    expect_subgoals_free(c, s);
+    expect_counts_consistent(s);
+  }
+}
+
+TEST(SkillParameters, SubgoalsSlightlyInsideAWallAreMovedOut) {
+  // Perception put the box 3 mm into the left wall: sliding along the wall is still offered.
+  const Shelf shelf;
+  const Primitive box = Primitive::cuboid(0.08, 0.04, 0.10);
+  const SkillContext c = context(box, yawed(0.0, shelf.width() / 2 - 0.02 + 0.003, 0.05), shelf);
+  ParameterOptions o;
+  o.skills = SkillSelection::kHfvc;
+  const ParameterSet s = generate_parameters(c, o);
+  const std::set<std::string> labels = subgoal_labels(s, SkillKind::kHfvc);
+  EXPECT_TRUE(labels.count("+x"));
+  EXPECT_TRUE(labels.count("-x"));
+  EXPECT_FALSE(labels.count("+y"));
+  expect_subgoals_free(c, s);
+}
+
+TEST(SkillParameterTypes, HandBuiltCases) {
+  const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Y = Eigen::Vector3d::UnitY(),
+                        Z = Eigen::Vector3d::UnitZ();
+  EXPECT_EQ(contact_side(Z), ContactSide::kTop);
+  EXPECT_EQ(contact_side(-X), ContactSide::kFront);  // faces the opening
+  EXPECT_EQ(contact_side(X), ContactSide::kSide);    // faces the back wall
+  EXPECT_EQ(contact_side(Y), ContactSide::kSide);
+  EXPECT_EQ(contact_side(Eigen::Vector3d(-1, 0, 1.2)), ContactSide::kTop);
+  EXPECT_EQ(contact_side(Eigen::Vector3d(-1, 0.9, 0)), ContactSide::kFront);
+  const Pose start = yawed(0, 0, 0.04);
+  const Pose forward = yawed(0.05, 0, 0.04), sideways = yawed(0, -0.05, 0.04);
+  EXPECT_EQ(motion_kind(start, forward, Z), MotionKind::kSlide);  // drag from the top
+  EXPECT_EQ(motion_kind(start, forward, -X), MotionKind::kPush);  // push from the front
+  EXPECT_EQ(motion_kind(start, forward, Y), MotionKind::kSlide);  // side contact, along it
+  EXPECT_EQ(motion_kind(start, sideways, Y), MotionKind::kPush);  // side contact, across it
+  EXPECT_EQ(motion_kind(start, yawed(0.05, 0, 0.04, 30), -X), MotionKind::kPivot);
+  const Primitive box = Primitive::cuboid(0.05, 0.10, 0.08);
+  for (const PoseCandidate& t : toppled_poses(box, start))
+    EXPECT_EQ(motion_kind(start, t.pose, -X), MotionKind::kTopple) << t.label;
+  EXPECT_EQ(hfvc_type(ContactSide::kTop, MotionKind::kSlide), ParameterType::kTopSlide);
+  EXPECT_EQ(hfvc_type(ContactSide::kSide, MotionKind::kTopple), ParameterType::kSideTopple);
+  for (const ParameterType t : all_parameter_types())
+    EXPECT_EQ(parameter_type_from_string(to_string(t)), t);
+  // And through the generator: a front face point with a +x subgoal is a front push.
+  const ParameterSet s = generate_parameters(context(box, yawed(-0.05, 0, 0.04)), {});
+  const std::vector<SurfacePoint> grid = contact_grid(box);
+  int checked = 0;
+  for (const SkillParameter& p : s.parameters) {
+    if (p.kind != SkillKind::kHfvc) continue;
+    const std::string& face = grid[static_cast<size_t>(p.contact_index)].face;
+    const std::string& sg = s.subgoals[static_cast<size_t>(p.subgoal_index)].label;
+    if (face == "x-" && sg == "+x") {
+      EXPECT_EQ(p.type, ParameterType::kFrontPush);
+      ++checked;
+    }
+    if (face == "z+" && sg == "-y") {
+      EXPECT_EQ(p.type, ParameterType::kTopSlide);
+      ++checked;
+    }
+    if (face == "y+" && sg == "topple+x") {
+      EXPECT_EQ(p.type, ParameterType::kSideTopple);
+    }
+    if (face == "z+" && sg == "+x/rot+30") {
+      EXPECT_EQ(p.type, ParameterType::kTopPivot);
+    }
+  }
+  EXPECT_GE(checked, 2);
+}
+
+TEST(SkillParameters, Deterministic) {
+  const SkillContext c = box_at_back_wall();
+  const ParameterSet a = generate_parameters(c, {});
+  const ParameterSet b = generate_parameters(c, {});
+  ASSERT_EQ(a.parameters.size(), b.parameters.size());
+  for (size_t i = 0; i < a.parameters.size(); ++i) {
+    EXPECT_EQ(a.parameters[i].label, b.parameters[i].label);
+    EXPECT_TRUE(a.parameters[i].subgoal.isApprox(b.parameters[i].subgoal, 0));
+    EXPECT_EQ(a.parameters[i].q_start, b.parameters[i].q_start);
+  }
+  EXPECT_EQ(a.filtered, b.filtered);
+  EXPECT_EQ(a.by_type, b.by_type);
+}
+
+TEST(SkillParameters, BadContextIsAStatus) {
+  SkillContext c = box_at_back_wall();
+  c.object_pose.translation().x() = 1.0;  // outside the shelf
+  EXPECT_EQ(generate_parameters(c, {}).status, ParameterStatus::kBadContext);
+  c = box_at_back_wall();
+  c.primitive.size.x() = -0.01;
+  EXPECT_EQ(generate_parameters(c, {}).status, ParameterStatus::kBadContext);
+}
+
+// The file `params --json` writes, read back as `execute` reads it, onto a simulated object
+// whose frame is labelled differently (perception's x is the simulator's y) and 2 mm off.
+TEST(SkillParameters, ParameterFileRoundTripRebasesOntoTheSimulatedFrame) {
+  const SkillContext c = context(Primitive::cuboid(0.05, 0.07, 0.09), yawed(-0.05, 0.0, 0.045));
+  const ParameterSet s = generate_parameters(c, {});
+  ASSERT_GT(s.count(SkillKind::kHfvc), 0);
+  ASSERT_GT(s.count(SkillKind::kPickPlace), 0);
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "shelfplan_params_roundtrip.json").string();
+  std::ofstream(path) << parameter_file_json(s, c, "t").dump(1);
+  ASSERT_TRUE(is_generated_parameter_file(path));
+  const Pose actual =
+      make_pose(c.object_pose.translation() + Eigen::Vector3d(0.002, 0, 0),
+                c.object_pose.linear() * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));
+  const std::vector<GeneratedParameter> read = load_generated_parameters(path, actual);
+  ASSERT_EQ(read.size(), s.parameters.size());
+  for (size_t i = 0; i < read.size(); ++i) {
+    const SkillParameter& p = s.parameters[i];
+    const GeneratedParameter& g = read[i];
+    SCOPED_TRACE(p.label);
+    EXPECT_EQ(g.label, p.label);
+    EXPECT_EQ(g.type, to_string(p.type));
+    EXPECT_EQ(g.subgoal_index, p.subgoal_index);
+    const SkillParameter r = rebase_parameter(p, c.object_pose, actual);
+    if (p.kind == SkillKind::kHfvc) {
+      ASSERT_EQ(g.skill, "hfvc");
+      EXPECT_TRUE((actual * g.hfvc.contact_point).isApprox(p.contact_world, 1e-9));
+      EXPECT_TRUE((actual.linear() * g.hfvc.contact_normal).isApprox(p.normal_world, 1e-9));
+      EXPECT_TRUE(g.hfvc.subgoal.isApprox(r.hfvc.subgoal, 1e-9));
+      // The world rotation from the state to the subgoal is the planned one.
+      EXPECT_TRUE((g.hfvc.subgoal.linear() * actual.linear().transpose())
+                      .isApprox(p.subgoal.linear() * c.object_pose.linear().transpose(), 1e-9));
+    } else {
+      ASSERT_EQ(g.skill, "pick_place");
+      ASSERT_TRUE(g.pick_place.grasp.has_value());
+      EXPECT_TRUE((actual * g.pick_place.grasp->object_T_tcp)
+                      .isApprox(c.object_pose * p.pick_place.grasp->object_T_tcp, 1e-9));
+      EXPECT_TRUE(g.pick_place.placement.isApprox(r.pick_place.placement, 1e-9));
+      EXPECT_NEAR(g.pick_place.grasp->width, p.pick_place.grasp->width, 1e-12);
+    }
+  }
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace shelfplan
