@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "geometry/raycast_scene.h"
 #include "sim/frame_renderer.h"
 #include "sim/panda.h"
 
@@ -47,15 +48,27 @@ struct Overlay {
       }
     }
   }
-  void dot(const Eigen::Vector3d& w, int radius, const Rgb& c) const {
+  // A filled disc where the point is visible from the view's camera, a ring where the scene
+  // hides it (e.g. points on the far side of the object).
+  void dot(const Eigen::Vector3d& w, int radius, const Rgb& c, const RaycastScene* scene) const {
     for (int view = 0; view < static_cast<int>(cameras->size()); ++view) {
       Eigen::Vector2d uv;
       if (!project(view, w, &uv)) continue;
+      bool visible = true;
+      if (scene) {
+        const Eigen::Vector3d eye = (*cameras)[static_cast<size_t>(view)].center();
+        const Eigen::Vector3d d = w - eye;
+        const RayHit hit = scene->cast(eye, d, 0, 1);
+        visible = !hit.hit || hit.t > 1 - 0.002 / d.norm();
+      }
       const int u0 = static_cast<int>(std::lround(uv.x())),
                 v0 = static_cast<int>(std::lround(uv.y()));
       for (int dv = -radius; dv <= radius; ++dv)
-        for (int du = -radius; du <= radius; ++du)
-          if (du * du + dv * dv <= radius * radius) put(view, u0 + du, v0 + dv, c);
+        for (int du = -radius; du <= radius; ++du) {
+          const int r2 = du * du + dv * dv;
+          if (r2 <= radius * radius && (visible || r2 >= (radius - 1) * (radius - 1)))
+            put(view, u0 + du, v0 + dv, c);
+        }
     }
   }
   void outline(const Primitive& prim, const Pose& pose, const Rgb& c) const {
@@ -91,6 +104,23 @@ Eigen::VectorXd stowed_posture() {
   return q;
 }
 
+// Two close views of the object through the open front, from the right and the left, above
+// it and under the top slab, for the contact points.
+std::vector<Camera> close_cameras(const SkillContext& ctx, int width, int height) {
+  const CameraIntrinsics in = CameraIntrinsics::from_fov(width, height, 45.0 * M_PI / 180);
+  const Eigen::Vector3d c = ctx.object_pose.translation();
+  const double reach = 2.5 * ctx.primitive.size.maxCoeff() + 0.12;
+  const double x = std::max(c.x() - reach, -ctx.shelf.depth() / 2 - 0.3);
+  const double z = std::min(c.z() + 0.6 * reach, ctx.shelf.height() - 0.02);
+  const double side = ctx.shelf.width() / 2 - 0.02;
+  std::vector<Camera> out;
+  for (const double dy : {-0.6 * reach, 0.6 * reach}) {
+    const Eigen::Vector3d eye(x, std::clamp(c.y() + dy, -side, side), z);
+    out.push_back(look_at(dy < 0 ? "right" : "left", eye, c, in));
+  }
+  return out;
+}
+
 }  // namespace
 
 ParameterImages write_parameter_images(const SkillContext& ctx, const ParameterSet& set,
@@ -119,18 +149,21 @@ ParameterImages write_parameter_images(const SkillContext& ctx, const ParameterS
   };
   const bool hfvc = set.hfvc_subgoal_candidates > 0 || !set.contacts.empty();
   if (hfvc) {
-    FrameImage img = base;
-    const Overlay ov{&img, &cameras, o.width};
-    ov.outline(ctx.primitive, ctx.object_pose, kObject);
+    const std::vector<Camera> close = close_cameras(ctx, o.width, o.height);
+    FrameImage img = render_frame(spec, model, row, nullptr, close, frame);
+    const Overlay near{&img, &close, o.width};
+    const RaycastScene scene = make_shelf_scene(ctx.shelf, &ctx.primitive, &ctx.object_pose);
+    near.outline(ctx.primitive, ctx.object_pose, kObject);
     for (const CheckedContact& c : set.contacts) {
       const Rgb& col = c.kept                                          ? kKept
                        : c.reason == FilterReason::kPrecontactCollides ? kCollides
                                                                        : kUnreachable;
-      ov.segment(c.point, c.point + o.normal_length * c.normal, col);
-      ov.dot(c.point, 3, col);
+      near.segment(c.point, c.point + o.normal_length * c.normal, col);
+      near.dot(c.point, 4, col, &scene);
     }
     if (!write("hfvc_contacts.png", img)) return out;
     img = base;
+    const Overlay ov{&img, &cameras, o.width};
     for (const RejectedPose& r : set.rejected_poses)
       if (r.kind == SkillKind::kHfvc) ov.outline(ctx.primitive, r.pose, kCollides);
     for (const SubgoalPose& s : set.subgoals)
