@@ -62,6 +62,7 @@ int run_main(int argc, char** argv) {
     common.seed_given = sub->count("--seed") > 0;
     try {
       // Every declared output is checked before the command reads or writes anything.
+      check_numeric_results(*sub);
       output_plan(*sub).validate();
       return cmd->run(common);
     } catch (const InputError& e) {

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "geometry/input_error.h"
 #include "optim/solver_registry.h"
 
 namespace shelfplan::cli {
@@ -84,6 +85,23 @@ CLI::Validator unsigned_integer() {
         return {};
       },
       "UINT", "unsigned_integer");
+}
+
+void check_numeric_results(const CLI::App& app) {
+  for (const CLI::Option* opt : app.get_options()) {
+    const std::string type = opt->get_type_name();
+    const bool is_float = type.rfind("FLOAT", 0) == 0;
+    const bool is_unsigned = type.rfind("UINT", 0) == 0;
+    if (!is_float && !is_unsigned) continue;
+    for (const std::string& s : opt->results()) {
+      double v = 0;
+      if (is_float && parse_double(s, &v) && !std::isfinite(v))
+        throw InputError("", 0, 0, opt->get_name(), "'" + s + "' is not a finite number");
+      if (is_unsigned && s.find('-') != std::string::npos)
+        throw InputError("", 0, 0, opt->get_name(),
+                         "'" + s + "' is not a non-negative integer (no sign)");
+    }
+  }
 }
 
 CLI::Validator known_solver() {

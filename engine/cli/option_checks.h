@@ -24,6 +24,11 @@ CLI::Validator integer_in(int64_t lo, int64_t hi);
 // Digits only, no sign, fits in uint64 (for --seed and counts stored unsigned).
 CLI::Validator unsigned_integer();
 
+// The frame's net under every command (main.cpp runs it after parsing): any FLOAT option given
+// a non-finite value (nan, inf) and any UINT option given a signed value ("-1" would wrap to
+// 2^64 - 1) is an InputError naming the option, whatever checks the command declared.
+void check_numeric_results(const CLI::App& app);
+
 // A name from the solver registry (`shelfplan solvers`) or "auto"; the message lists them.
 CLI::Validator known_solver();
 

@@ -43,6 +43,13 @@ expect(2 "--seed" perceive ${task} --seed -1)
 expect(2 "--seed" solve ${task} --seed 18446744073709551616)
 expect(2 "--param" execute ${task} --skill hfvc --param -1 --params ${params})
 expect(2 "--count" bench-perception --count nan)
+# The frame's net (check_numeric_results) covers commands whose own checks let NaN through.
+expect(2 "--noise: 'nan' is not a finite number" params ${task} --noise nan)
+expect(2 "--pick-place-fraction: 'nan' is not a finite number" gen-data --out ${dir}/gd
+       --scenes 1 --pick-place-fraction nan)
+if(EXISTS ${dir}/gd)
+  message(FATAL_ERROR "gen-data created its output directory for bad input")
+endif()
 
 # Every command validates --solver against the registry.
 foreach(cmd "bench-sim --executions 1" "execute ${task} --skill hfvc --param 1 --params ${params}"
