@@ -51,6 +51,7 @@ struct Totals {
 ChildProgress progress_of(const ShardResult& r) {
   ChildProgress p;
   p.scenes_done = r.scenes;
+  p.scenes_fraction = static_cast<double>(r.scenes);
   p.executions_done = r.executions;
   p.positives = r.positives;
   p.finished = true;
@@ -206,7 +207,8 @@ class GenDataCommand : public Command {
       if (e.path().filename().string().rfind(prefix, 0) == 0) fs::remove(e.path(), ec);
   }
 
-  void show(uint64_t scenes_done, uint64_t scenes_todo, uint64_t executions,
+  // scenes_done may be fractional (executions of the current scenes count).
+  void show(double scenes_done, uint64_t scenes_todo, uint64_t executions,
             std::chrono::steady_clock::time_point w0, bool force = false) {
     const auto now = std::chrono::steady_clock::now();
     const double since = std::chrono::duration<double>(now - last_show_).count();
@@ -214,12 +216,13 @@ class GenDataCommand : public Command {
     last_show_ = now;
     const double t = std::chrono::duration<double>(now - w0).count();
     const double rate = t > 0 ? executions / t : 0;
-    const double eta = scenes_done ? t * (static_cast<double>(scenes_todo) / scenes_done - 1) : NAN;
+    const double eta =
+        scenes_done > 0 ? t * (static_cast<double>(scenes_todo) / scenes_done - 1) : NAN;
     char buf[160];
     std::snprintf(buf, sizeof buf, "scenes, %llu executions, %.2f exec/s (%.0f/h), ETA %s",
                   static_cast<unsigned long long>(executions), rate, 3600 * rate,
                   duration_text(eta).c_str());
-    progress_.step(scenes_done, scenes_todo, buf);
+    progress_.step(static_cast<size_t>(scenes_done), scenes_todo, buf);
   }
 
   ShardResult run_one(uint32_t i, uint64_t scenes_todo, const Totals& before,
@@ -230,10 +233,12 @@ class GenDataCommand : public Command {
       if (child) {
         ChildProgress c;
         c.scenes_done = p.scenes_done;
+        c.scenes_fraction = p.fraction * p.scenes_total;
         c.executions_done = p.executions_done;
         write_progress_file(progress_file_, c);
       }
-      show(before.scenes + p.scenes_done, scenes_todo, before.executions + p.executions_done, w0);
+      show(before.scenes + p.fraction * p.scenes_total, scenes_todo,
+           before.executions + p.executions_done, w0);
     };
     const ShardResult r = run_shard(o_, i, out_, report);
     if (child && r.status.ok) write_progress_file(progress_file_, progress_of(r));
@@ -288,9 +293,10 @@ class GenDataCommand : public Command {
     progress_.line("making " + std::to_string(jobs.size()) + " shards, " + std::to_string(jobs_) +
                    " at a time");
     return run_parallel_shards(jobs, jobs_, [&](const std::vector<ChildProgress>& all) {
-      uint64_t scenes = 0, executions = 0;
+      double scenes = 0;
+      uint64_t executions = 0;
       for (const ChildProgress& p : all) {
-        scenes += p.scenes_done;
+        scenes += p.finished ? p.scenes_done : p.scenes_fraction;
         executions += p.executions_done;
       }
       show(scenes, scenes_todo, executions, w0);

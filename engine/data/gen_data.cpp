@@ -1,5 +1,6 @@
 #include "engine/data/gen_data.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -28,7 +29,16 @@ ShardResult run_shard(const GenDataOptions& o, uint32_t index, const std::string
   for (uint64_t g = range.begin; g < range.end; ++g) {
     SceneRecord scene;
     SceneTiming t;
-    generate_scene(o, g, static_cast<uint32_t>(data.scenes.size()), &scene, &data.executions, &t);
+    const size_t before = data.executions.size();
+    auto executed = [&] {
+      p.executions_done = data.executions.size();
+      const double in_scene =
+          std::min(1.0, double(data.executions.size() - before) / std::max(1u, o.per_scene));
+      p.fraction = p.scenes_total ? (p.scenes_done + in_scene) / p.scenes_total : 1;
+      if (progress) progress(p);
+    };
+    generate_scene(o, g, static_cast<uint32_t>(data.scenes.size()), &scene, &data.executions, &t,
+                   executed);
     data.scenes.push_back(std::move(scene));
     result.timing.render_s += t.render_s;
     result.timing.perceive_s += t.perceive_s;
@@ -37,6 +47,7 @@ ShardResult run_shard(const GenDataOptions& o, uint32_t index, const std::string
     result.timing.executions += t.executions;
     ++p.scenes_done;
     p.executions_done = data.executions.size();
+    p.fraction = static_cast<double>(p.scenes_done) / p.scenes_total;
     if (progress) progress(p);
   }
   result.path = (std::filesystem::path(dir) / shard_file_name(index, o.shard_count)).string();

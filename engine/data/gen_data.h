@@ -56,13 +56,15 @@ struct SceneTiming {
 };
 
 // One scene: its record and the executions tried from it (ExecutionRecord::scene = `row`).
+// `executed` (may be empty) is called after each execution, for progress reports.
 void generate_scene(const GenDataOptions& options, uint64_t scene_index, uint32_t row,
                     SceneRecord* scene, std::vector<ExecutionRecord>* executions,
-                    SceneTiming* timing = nullptr);
+                    SceneTiming* timing = nullptr, const std::function<void()>& executed = {});
 
 struct ShardProgress {
   uint64_t scenes_done = 0, scenes_total = 0;
   uint64_t executions_done = 0;
+  double fraction = 0;  // of the shard's work, counting executions within the current scene
 };
 
 struct ShardResult {
@@ -74,7 +76,7 @@ struct ShardResult {
 };
 
 // Generates shard `index` of options.shard_count and writes it to dir/shard_file_name()
-// atomically (complete or absent). `progress` is called after every scene.
+// atomically (complete or absent). `progress` is called after every execution and scene.
 ShardResult run_shard(const GenDataOptions& options, uint32_t index, const std::string& dir,
                       const std::function<void(const ShardProgress&)>& progress = {});
 

@@ -15,9 +15,9 @@ void write_progress_file(const std::string& path, const ChildProgress& p) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::trunc);
-    out << p.scenes_done << ' ' << p.executions_done << ' ' << p.positives << ' ' << p.finished
-        << ' ' << p.wall_s << ' ' << p.cpu_s << ' ' << p.render_s << ' ' << p.perceive_s << ' '
-        << p.parameters_s << ' ' << p.execute_s << '\n';
+    out << p.scenes_done << ' ' << p.scenes_fraction << ' ' << p.executions_done << ' '
+        << p.positives << ' ' << p.finished << ' ' << p.wall_s << ' ' << p.cpu_s << ' '
+        << p.render_s << ' ' << p.perceive_s << ' ' << p.parameters_s << ' ' << p.execute_s << '\n';
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
@@ -26,8 +26,9 @@ void write_progress_file(const std::string& path, const ChildProgress& p) {
 bool read_progress_file(const std::string& path, ChildProgress* p) {
   std::ifstream in(path);
   ChildProgress r;
-  if (!(in >> r.scenes_done >> r.executions_done >> r.positives >> r.finished >> r.wall_s >>
-        r.cpu_s >> r.render_s >> r.perceive_s >> r.parameters_s >> r.execute_s))
+  if (!(in >> r.scenes_done >> r.scenes_fraction >> r.executions_done >> r.positives >>
+        r.finished >> r.wall_s >> r.cpu_s >> r.render_s >> r.perceive_s >> r.parameters_s >>
+        r.execute_s))
     return false;
   *p = r;
   return true;

@@ -18,6 +18,7 @@ struct ShardJob {
 // What a child last reported.
 struct ChildProgress {
   uint64_t scenes_done = 0, executions_done = 0, positives = 0;
+  double scenes_fraction = 0;  // scenes done, counting the current one's executions
   bool finished = false;
   double wall_s = 0, cpu_s = 0;  // the child's own, when finished
   double render_s = 0, perceive_s = 0, parameters_s = 0, execute_s = 0;

@@ -93,7 +93,8 @@ ExecutionRecord execution_record(const SkillParameter& p, const Outcome& out, co
 }  // namespace
 
 void generate_scene(const GenDataOptions& o, uint64_t scene_index, uint32_t row, SceneRecord* s,
-                    std::vector<ExecutionRecord>* executions, SceneTiming* timing) {
+                    std::vector<ExecutionRecord>* executions, SceneTiming* timing,
+                    const std::function<void()>& executed) {
   SceneTiming t;
   const uint64_t seed = scene_seed(o.seed, scene_index);
   std::mt19937_64 rng(seed);
@@ -188,6 +189,7 @@ void generate_scene(const GenDataOptions& o, uint64_t scene_index, uint32_t row,
     const int index = static_cast<int>(
         p.kind == SkillKind::kHfvc ? k : k - hfvc.size());  // within its skill's list
     executions->push_back(execution_record(p, out, offset, scene.object.primitive, row, index));
+    if (executed) executed();
   }
   t.execute_s = now_s() - t0;
   t.executions = static_cast<int>(chosen.size());
