@@ -1,0 +1,137 @@
+// `shelfplan bench-model [--model MODEL] [--data DIR]`: speed of batched precondition scoring,
+// the planner's call (all parameters of one state in one call). Times whole calls (subsampling,
+// grouping, both encoders and the head) and prints the median per batch size.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <random>
+
+#include "engine/cli/command.h"
+#include "engine/cli/output.h"
+#include "geometry/input_error.h"
+#include "optim/precondition/precondition_model.h"
+#include "optim/precondition/training_set.h"
+
+namespace shelfplan::cli {
+namespace {
+
+using namespace precondition;
+
+// Without --data: a box in front of a back wall, sampled on its faces and on the shelf planes
+// (the sizes of a perceived cloud after the loader's subsample), so the timing needs no dataset.
+StateCloud procedural_state(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  StateCloud s;
+  const Eigen::Vector3d half(0.03, 0.05, 0.08), centre(0.1, 0.0, 0.08);
+  s.object_pose = make_pose(centre);
+  for (int i = 0; i < 2048; ++i) {
+    Eigen::Vector3d p(u(rng) * half.x(), u(rng) * half.y(), u(rng) * half.z());
+    p[i % 3] = (i % 2 ? 1 : -1) * half[i % 3];
+    s.object_points.push_back((centre + p).cast<float>());
+  }
+  for (int i = 0; i < 4096; ++i) {
+    const bool wall = i % 3 == 0;
+    s.environment_points.emplace_back(wall ? 0.2f : float(0.2 * u(rng)), float(0.3 * u(rng)),
+                                      wall ? float(0.175 * (u(rng) + 1)) : 0.0f);
+    s.environment_segments.push_back(wall ? SegmentLabel::kBack : SegmentLabel::kFloor);
+  }
+  return s;
+}
+
+std::vector<HfvcParameter> random_params(const Pose& object, int n, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<HfvcParameter> out;
+  for (int i = 0; i < n; ++i) {
+    HfvcParameter p;
+    p.subgoal = object;
+    p.subgoal.translation() += Eigen::Vector3d(0.08 * u(rng), 0.08 * u(rng), 0);
+    p.subgoal.linear() = Eigen::AngleAxisd(0.5 * u(rng), Eigen::Vector3d::UnitZ()) * object.linear();
+    p.contact_point = Eigen::Vector3d(0.03 * u(rng), 0.05 * u(rng), 0.08 * u(rng));
+    p.contact_normal = p.contact_point.normalized();
+    out.push_back(p);
+  }
+  return out;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+class BenchModelCommand : public Command {
+ public:
+  void configure(CLI::App& app) override {
+    app.add_option("--model", model_, "Model file (default: the shipped model)");
+    app.add_option("--data", data_, "Take the states from these shards (default: a procedural scene)");
+    app.add_option("--threads", threads_, "Torch threads")->check(CLI::Range(1, 64));
+    app.add_option("--repeat", repeat_, "Timed calls per batch size")->check(CLI::Range(3, 100000));
+    app.add_option("--batches", batches_, "Parameters per call (one row each)")
+        ->delimiter(',')
+        ->check(CLI::Range(1, 100000));
+  }
+
+  int run(const CommonOptions& common) override {
+    Progress progress(common.quiet);
+    PreconditionModel::set_threads(threads_);
+    PreconditionModel model;
+    if (const ModelResult r = model.load(model_); !r.ok())
+      throw InputError(model_, 0, 0, "--model", r.message);
+    std::mt19937_64 rng(common.seed);
+    std::vector<StateCloud> states;
+    if (!data_.empty()) {
+      TrainingSet set;
+      const LoadSummary load = load_training_dir(data_, &set);
+      if (!load.ok) throw InputError(data_, 0, 0, "--data", load.message);
+      for (size_t i = 0; i < set.scenes.size() && states.size() < 16; ++i)
+        states.push_back(set.scenes[i].state);
+      if (states.empty()) throw InputError(data_, 0, 0, "--data", "no usable scene");
+    } else {
+      states.push_back(procedural_state(rng));
+    }
+    using Clock = std::chrono::steady_clock;
+    nlohmann::json rows = nlohmann::json::array();
+    std::printf("model %s (%s), %d thread(s), %d calls per row, %zu state(s) (%s)\n",
+                model_.c_str(), to_string(model.info().variant), threads_, repeat_, states.size(),
+                data_.empty() ? "procedural" : data_.c_str());
+    std::printf("%10s %14s %14s %16s\n", "batch", "median ms", "min ms", "median scores/s");
+    for (int batch : batches_) {
+      std::vector<double> ms;
+      for (int k = 0; k < repeat_ + 1; ++k) {
+        const StateCloud& s = states[k % states.size()];
+        const auto params = random_params(s.object_pose, batch, rng);
+        const auto t0 = Clock::now();
+        const ScoreResult r = model.score(s, params);
+        const double dt = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        if (!r.ok()) throw InputError(model_, 0, 0, "--model", r.message);
+        if (k > 0) ms.push_back(dt);  // the first call warms caches and allocators
+        progress.step(k + 1, repeat_ + 1, "batch " + std::to_string(batch));
+      }
+      progress.done();
+      const double med = median(ms), lo = *std::min_element(ms.begin(), ms.end());
+      std::printf("%10d %14.3f %14.3f %16.0f\n", batch, med, lo, batch / (med / 1000));
+      rows.push_back({{"batch", batch}, {"median_ms", med}, {"min_ms", lo},
+                      {"median_scores_per_s", batch / (med / 1000)}});
+    }
+    if (!common.json_path.empty())
+      write_json_file(common.json_path, {{"model", model_},
+                                         {"variant", to_string(model.info().variant)},
+                                         {"threads", threads_},
+                                         {"repeat", repeat_},
+                                         {"states", data_.empty() ? "procedural" : data_},
+                                         {"rows", rows}});
+    return kExitOk;
+  }
+
+ private:
+  std::string model_ = default_model_path(), data_;
+  int threads_ = 2, repeat_ = 30;
+  std::vector<int> batches_ = {1, 16, 64, 256, 736};
+};
+
+}  // namespace
+
+SHELFPLAN_REGISTER_COMMAND(BenchModelCommand, "bench-model",
+                           "Speed of batched precondition scoring (median scores per second)")
+
+}  // namespace shelfplan::cli

@@ -1,0 +1,237 @@
+// The network, its serialisation and batched scoring: one of the two translation units of this
+// folder that include torch (the other is trainer.cpp).
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include "optim/precondition/model_file.h"
+#include "optim/precondition/torch_network.h"
+
+namespace shelfplan::precondition {
+namespace {
+
+namespace nn = torch::nn;
+
+nn::Linear linear(int in, int out, bool bias = true) {
+  return nn::Linear(nn::LinearOptions(in, out).bias(bias));
+}
+
+constexpr int kPointInputs = kPositionFeatures + kSegmentFeatures;
+// Scoring subsamples each state with this seed, so a state always gets the same scores.
+constexpr uint64_t kScoreSeed = 0x5eed;
+
+// Rows of `values` (B x N x C) picked by `index` (S x M x K, S = 1 or B): B x M x K x C.
+torch::Tensor gather_points(const torch::Tensor& values, const torch::Tensor& index) {
+  const int64_t B = values.size(0), C = values.size(2);
+  const int64_t M = index.size(1), K = index.size(2);
+  if (index.size(0) == 1)
+    return values.index_select(1, index.reshape({-1})).view({B, M, K, C});
+  const torch::Tensor idx = index.reshape({B, M * K, 1}).expand({B, M * K, C});
+  return torch::gather(values, 1, idx).view({B, M, K, C});
+}
+
+}  // namespace
+
+CloudTensors stack_clouds(const std::vector<const EncodedCloud*>& clouds) {
+  const int64_t S = static_cast<int64_t>(clouds.size());
+  const EncodedCloud& first = *clouds.front();
+  const int64_t N = first.points, M = first.centers, K = first.neighbours;
+  CloudTensors t;
+  t.features = torch::empty({S, N, kPointInputs});
+  t.neighbour = torch::empty({S, M, K}, torch::kInt64);
+  t.relative = torch::empty({S, M, K, 3});
+  t.center_position = torch::empty({S, M, 3});
+  for (int64_t s = 0; s < S; ++s) {
+    const EncodedCloud& c = *clouds[s];
+    std::memcpy(t.features[s].data_ptr<float>(), c.features.data(), c.features.size() * 4);
+    std::memcpy(t.neighbour[s].data_ptr<int64_t>(), c.neighbour.data(), c.neighbour.size() * 8);
+    std::memcpy(t.relative[s].data_ptr<float>(), c.relative.data(), c.relative.size() * 4);
+    std::memcpy(t.center_position[s].data_ptr<float>(), c.center_position.data(),
+                c.center_position.size() * 4);
+  }
+  return t;
+}
+
+BranchImpl::BranchImpl(int param_features, const ModelSizes& s) : param_features_(param_features) {
+  l0x_ = register_module("l0x", linear(kPointInputs, s.point_width));
+  if (param_features_ > 0)
+    l0p_ = register_module("l0p", linear(param_features_, s.point_width, false));
+  l1h_ = register_module("l1h", linear(s.point_width, s.group_width, false));
+  l1x_ = register_module("l1x", linear(3, s.group_width));
+  l2_ = register_module("l2", linear(s.group_width, s.center_width));
+  l3f_ = register_module("l3f", linear(s.center_width, s.global_width, false));
+  l3x_ = register_module("l3x", linear(3, s.global_width));
+}
+
+torch::Tensor BranchImpl::forward(const CloudTensors& in, const torch::Tensor& params) {
+  torch::Tensor h0 = l0x_(in.features);  // S x N x C0
+  if (param_features_ > 0) h0 = h0 + l0p_(params).unsqueeze(1);  // B x N x C0
+  h0 = torch::relu(h0);
+  // W1 applied per point before grouping (linear, so the same as applying it per group member).
+  const torch::Tensor g = gather_points(l1h_(h0), in.neighbour);        // B x M x K x C1
+  const torch::Tensor f1 = torch::relu(g + l1x_(in.relative)).amax(2);  // B x M x C1
+  const torch::Tensor f2 = torch::relu(l2_(f1));                        // B x M x C2
+  return torch::relu(l3f_(f2) + l3x_(in.center_position)).amax(1);     // B x C3
+}
+
+NetworkImpl::NetworkImpl(ModelVariant variant, const ModelSizes& s) : variant_(variant) {
+  object_ = register_module(
+      "object", Branch(variant == ModelVariant::kNoParams ? 0 : kParamFeatures, s));
+  environment_ = register_module("environment", Branch(0, s));
+  h1_ = register_module("h1", linear(2 * s.global_width, s.head_width));
+  h2_ = register_module("h2", linear(s.head_width, s.head_width / 2));
+  out_ = register_module("out", linear(s.head_width / 2, outputs()));
+  if (outputs() > 1) {  // dyn starts at the subgoal: a zero delta
+    torch::NoGradGuard guard;
+    out_->weight.slice(0, 1).zero_();
+    out_->bias.slice(0, 1).zero_();
+  }
+}
+
+torch::Tensor NetworkImpl::forward(const CloudTensors& object, const CloudTensors& environment,
+                                   const torch::Tensor& params) {
+  const int64_t B = params.size(0);
+  torch::Tensor go = variant_ == ModelVariant::kNoParams ? object_(object, torch::Tensor())
+                                                         : object_(object, params);
+  torch::Tensor ge = environment_(environment, torch::Tensor());
+  go = go.expand({B, go.size(1)});
+  ge = ge.expand({B, ge.size(1)});
+  const torch::Tensor h = torch::relu(h2_(torch::relu(h1_(torch::cat({go, ge}, 1)))));
+  return out_(h);
+}
+
+torch::Tensor axis_angle_to_matrix(const torch::Tensor& w) {
+  const torch::Tensor theta2 = (w * w).sum(1, true).clamp_min(1e-12);  // B x 1
+  const torch::Tensor theta = theta2.sqrt();
+  const torch::Tensor x = w.select(1, 0), y = w.select(1, 1), z = w.select(1, 2);
+  const torch::Tensor zero = torch::zeros_like(x);
+  const torch::Tensor K = torch::stack({zero, -z, y, z, zero, -x, -y, x, zero}, 1).view({-1, 3, 3});
+  // sin(t)/t and (1 - cos t)/t^2, with their series near 0 for smooth gradients.
+  const torch::Tensor small = theta < 1e-4;
+  const torch::Tensor a = torch::where(small, 1 - theta2 / 6, torch::sin(theta) / theta);
+  const torch::Tensor b = torch::where(small, 0.5 - theta2 / 24, (1 - torch::cos(theta)) / theta2);
+  const torch::Tensor I = torch::eye(3, w.options()).unsqueeze(0);
+  return I + a.view({-1, 1, 1}) * K + b.view({-1, 1, 1}) * torch::bmm(K, K);
+}
+
+PreconditionModel::Impl::Impl(const ModelInfo& model_info) : info(model_info) {
+  if (info.param_mean.size() != kParamFeatures) info.param_mean.assign(kParamFeatures, 0.0f);
+  if (info.param_std.size() != kParamFeatures) info.param_std.assign(kParamFeatures, 1.0f);
+  net = Network(info.variant, info.sizes);
+  param_mean = torch::from_blob(info.param_mean.data(), {1, kParamFeatures}).clone();
+  param_std = torch::from_blob(info.param_std.data(), {1, kParamFeatures}).clone();
+}
+
+torch::Tensor PreconditionModel::Impl::param_tensor(const Pose& object_pose,
+                                                    const std::vector<HfvcParameter>& params) const {
+  torch::Tensor t = torch::empty({static_cast<int64_t>(params.size()), kParamFeatures});
+  float* out = t.data_ptr<float>();
+  for (size_t i = 0; i < params.size(); ++i) {
+    const auto f = parameter_features(object_pose, params[i]);
+    std::copy(f.begin(), f.end(), out + i * kParamFeatures);
+  }
+  return (t - param_mean) / param_std;
+}
+
+torch::Tensor PreconditionModel::Impl::raw(const StateCloud& state,
+                                           const std::vector<HfvcParameter>& params) const {
+  const EncodedState e = encode_state(state, info.sizes, kScoreSeed);
+  const CloudTensors obj = stack_clouds({&e.object}), env = stack_clouds({&e.environment});
+  return net->forward(obj, env, param_tensor(state.object_pose, params));
+}
+
+std::string PreconditionModel::Impl::weights() const {
+  std::ostringstream out;
+  torch::save(net, out);
+  return out.str();
+}
+
+ModelResult PreconditionModel::Impl::load_weights(const std::string& bytes,
+                                                  const std::string& path) {
+  // torch's loader replaces tensors whatever their shape: compare against a fresh network.
+  std::vector<std::vector<int64_t>> shapes;
+  for (const auto& p : net->named_parameters()) shapes.push_back(p.value().sizes().vec());
+  try {
+    std::istringstream in(bytes);
+    torch::load(net, in);
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    what = what.substr(0, what.find('\n'));
+    return {ModelStatus::kIncompatible, path + ": weights do not load: " + what};
+  }
+  size_t i = 0;
+  for (const auto& p : net->named_parameters()) {
+    if (i >= shapes.size() || p.value().sizes().vec() != shapes[i])
+      return {ModelStatus::kIncompatible,
+              path + ": weights do not match the header's variant and sizes (tensor " + p.key() +
+                  ")"};
+    if (!torch::isfinite(p.value()).all().item<bool>())
+      return {ModelStatus::kIncompatible, path + ": weight " + p.key() + " is not finite"};
+    ++i;
+  }
+  if (i != shapes.size())
+    return {ModelStatus::kIncompatible, path + ": weights have fewer tensors than the header's sizes"};
+  net->eval();
+  return {};
+}
+
+PreconditionModel::PreconditionModel() = default;
+PreconditionModel::~PreconditionModel() = default;
+PreconditionModel::PreconditionModel(PreconditionModel&&) noexcept = default;
+PreconditionModel& PreconditionModel::operator=(PreconditionModel&&) noexcept = default;
+PreconditionModel::PreconditionModel(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+bool PreconditionModel::loaded() const { return impl_ != nullptr; }
+
+const ModelInfo& PreconditionModel::info() const {
+  static const ModelInfo kNone;
+  return impl_ ? impl_->info : kNone;
+}
+
+void PreconditionModel::set_threads(int threads) { torch::set_num_threads(std::max(1, threads)); }
+
+ModelResult PreconditionModel::load(const std::string& path) {
+  impl_.reset();
+  ModelInfo info;
+  std::string weights;
+  ModelResult r = read_model_file(path, &info, &weights);
+  if (!r.ok()) return r;
+  auto impl = std::make_unique<Impl>(info);
+  r = impl->load_weights(weights, path);
+  if (!r.ok()) return r;
+  impl_ = std::move(impl);
+  return {};
+}
+
+ModelResult PreconditionModel::save(const std::string& path) const {
+  if (!impl_) return {ModelStatus::kNotLoaded, "save: no model"};
+  return write_model_file(path, impl_->info, impl_->weights());
+}
+
+ScoreResult PreconditionModel::score(const StateCloud& state,
+                                     const std::vector<HfvcParameter>& params) const {
+  ScoreResult r;
+  if (!impl_) return {ModelStatus::kNotLoaded, "score: no model loaded", {}, {}};
+  const std::string bad = check_state(state);
+  if (!bad.empty()) return {ModelStatus::kBadInput, "score: " + bad, {}, {}};
+  if (params.empty()) return r;
+  for (const HfvcParameter& p : params)
+    if (!p.subgoal.matrix().allFinite() || !p.contact_point.allFinite() ||
+        !(p.contact_normal.norm() > 0))
+      return {ModelStatus::kBadInput, "score: a parameter is not finite or has a zero normal", {}, {}};
+  const ModelInfo& info = impl_->info;
+  torch::InferenceMode guard;
+  const torch::Tensor out = impl_->raw(state, params);
+  const torch::Tensor p =
+      torch::sigmoid(out.select(1, 0).to(torch::kDouble) * info.calibration_a + info.calibration_b)
+          .contiguous();
+  r.p.assign(p.data_ptr<double>(), p.data_ptr<double>() + p.numel());
+  if (info.variant == ModelVariant::kDyn) {
+    const torch::Tensor d = out.slice(1, 1, 7).contiguous();
+    for (size_t i = 0; i < params.size(); ++i)
+      r.reached.push_back(dyn_reached_pose(params[i].subgoal, d[i].data_ptr<float>()));
+  }
+  return r;
+}
+
+}  // namespace shelfplan::precondition

@@ -1,0 +1,121 @@
+// Bad model files are rejected with a clear status, never a crash.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "optim/precondition/model_file.h"
+#include "optim/precondition/trainer.h"
+#include "tests/precondition/synthetic_set.h"
+
+namespace shelfplan::precondition {
+namespace {
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_all(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+// Rewrites the checksum so that only the change under test is wrong.
+std::string reseal(std::string bytes) {
+  const uint64_t h = fnv1a64(bytes.data(), bytes.size() - 8);
+  for (int i = 0; i < 8; ++i) bytes[bytes.size() - 8 + i] = static_cast<char>((h >> (8 * i)) & 0xff);
+  return bytes;
+}
+
+class ModelFileTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const TrainingSet set = testing::synthetic_set(2, 4, 1);
+    TrainOptions o;
+    o.sizes = testing::tiny_sizes();
+    o.epochs = 1;
+    o.threads = 1;
+    PreconditionModel model;
+    ASSERT_TRUE(train_model(set, set, o, &model).ok());
+    good_ = ::testing::TempDir() + "/good.spm";
+    ASSERT_TRUE(model.save(good_).ok());
+  }
+  ModelResult load_bytes(const std::string& bytes) {
+    const std::string path = ::testing::TempDir() + "/bad.spm";
+    write_all(path, bytes);
+    PreconditionModel m;
+    ModelResult r = m.load(path);
+    EXPECT_FALSE(m.loaded() && !r.ok());
+    EXPECT_NE(r.message.find(path), std::string::npos) << r.message;  // names the file
+    return r;
+  }
+  static std::string good_;
+};
+std::string ModelFileTest::good_;
+
+TEST_F(ModelFileTest, GoodFileLoads) {
+  PreconditionModel m;
+  const ModelResult r = m.load(good_);
+  EXPECT_TRUE(r.ok()) << r.message;
+  EXPECT_TRUE(m.loaded());
+}
+
+TEST_F(ModelFileTest, MissingFile) {
+  PreconditionModel m;
+  const ModelResult r = m.load(::testing::TempDir() + "/no_such_model.spm");
+  EXPECT_EQ(r.status, ModelStatus::kMissing);
+  EXPECT_FALSE(m.loaded());
+}
+
+TEST_F(ModelFileTest, TruncatedAnywhere) {
+  const std::string bytes = read_all(good_);
+  for (size_t keep : {size_t{0}, size_t{5}, size_t{20}, size_t{40}, bytes.size() / 2, bytes.size() - 1}) {
+    const ModelResult r = load_bytes(bytes.substr(0, keep));
+    EXPECT_TRUE(r.status == ModelStatus::kTruncated || r.status == ModelStatus::kBadMagic)
+        << keep << ": " << to_string(r.status) << " " << r.message;
+  }
+}
+
+TEST_F(ModelFileTest, WrongMagic) {
+  std::string bytes = read_all(good_);
+  bytes[0] = 'X';
+  EXPECT_EQ(load_bytes(bytes).status, ModelStatus::kBadMagic);
+  EXPECT_EQ(load_bytes("this is a text file, not a model\n").status, ModelStatus::kBadMagic);
+}
+
+TEST_F(ModelFileTest, WrongVersion) {
+  std::string bytes = read_all(good_);
+  bytes[8] = 99;
+  EXPECT_EQ(load_bytes(reseal(bytes)).status, ModelStatus::kBadVersion);
+}
+
+TEST_F(ModelFileTest, FlippedByteFailsTheChecksum) {
+  std::string bytes = read_all(good_);
+  bytes[bytes.size() / 2] ^= 0x10;
+  EXPECT_EQ(load_bytes(bytes).status, ModelStatus::kBadChecksum);
+}
+
+TEST_F(ModelFileTest, WrongVariantOrSizesAreIncompatible) {
+  const std::string bytes = read_all(good_);
+  const auto edit = [&](const std::string& from, const std::string& to) {
+    std::string b = bytes;
+    const size_t at = b.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    b.replace(at, from.size(), to);  // same length: offsets stay valid
+    return reseal(b);
+  };
+  // dyn has 7 outputs: the weights do not fit its head.
+  ModelResult r = load_bytes(edit("\"variant\":\"full\"", "\"variant\":\"dyn\" "));
+  EXPECT_EQ(r.status, ModelStatus::kIncompatible) << r.message;
+  r = load_bytes(edit("\"variant\":\"full\"", "\"variant\":\"fuzz\""));
+  EXPECT_EQ(r.status, ModelStatus::kIncompatible) << r.message;
+  EXPECT_NE(r.message.find("variant"), std::string::npos);
+  r = load_bytes(edit("\"point_width\":16", "\"point_width\":17"));
+  EXPECT_EQ(r.status, ModelStatus::kIncompatible) << r.message;
+  r = load_bytes(edit("\"centers\":8", "\"centers\":0"));
+  EXPECT_EQ(r.status, ModelStatus::kIncompatible) << r.message;
+}
+
+}  // namespace
+}  // namespace shelfplan::precondition

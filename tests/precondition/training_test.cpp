@@ -1,0 +1,138 @@
+// Training and scoring of the precondition network on a tiny synthetic set.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "optim/precondition/trainer.h"
+#include "tests/precondition/synthetic_set.h"
+
+namespace shelfplan::precondition {
+namespace {
+
+TrainOptions tiny_options(ModelVariant variant, int epochs, uint64_t seed) {
+  TrainOptions o;
+  o.variant = variant;
+  o.sizes = testing::tiny_sizes();
+  o.epochs = epochs;
+  o.batch_size = 8;
+  o.learning_rate = 3e-3;
+  o.seed = seed;
+  o.threads = 1;
+  return o;
+}
+
+std::vector<HfvcParameter> params_of_scene(const TrainingSet& set, uint32_t scene) {
+  std::vector<HfvcParameter> out;
+  for (const TrainingExample& e : set.examples)
+    if (e.scene == scene) out.push_back(e.param);
+  return out;
+}
+
+TEST(PreconditionTraining, TinyModelOverfitsTinySet) {
+  const TrainingSet set = testing::synthetic_set(4, 8, 1);
+  PreconditionModel model;
+  const TrainResult r = train_model(set, set, tiny_options(ModelVariant::kFull, 60, 3), &model);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_LT(r.epochs.back().train_loss, 0.5 * r.epochs.front().train_loss);
+  EXPECT_EQ(r.epochs[r.best_epoch - 1].validation_accuracy, 1.0);
+  size_t correct = 0;
+  for (uint32_t s = 0; s < set.scenes.size(); ++s) {
+    const ScoreResult sr = model.score(set.scenes[s].state, params_of_scene(set, s));
+    ASSERT_TRUE(sr.ok()) << sr.message;
+    size_t k = 0;
+    for (const TrainingExample& e : set.examples)
+      if (e.scene == s) correct += (sr.p[k++] >= model.info().threshold) == e.label;
+  }
+  EXPECT_EQ(correct, set.examples.size());
+}
+
+TEST(PreconditionTraining, BatchedAndOneByOneScoresAgree) {
+  const TrainingSet set = testing::synthetic_set(2, 12, 2);
+  PreconditionModel model;
+  ASSERT_TRUE(train_model(set, set, tiny_options(ModelVariant::kDyn, 2, 1), &model).ok());
+  const std::vector<HfvcParameter> params = params_of_scene(set, 0);
+  const ScoreResult all = model.score(set.scenes[0].state, params);
+  ASSERT_TRUE(all.ok());
+  ASSERT_EQ(all.p.size(), params.size());
+  ASSERT_EQ(all.reached.size(), params.size());
+  for (size_t i = 0; i < params.size(); ++i) {
+    const ScoreResult one = model.score(set.scenes[0].state, {params[i]});
+    ASSERT_TRUE(one.ok());
+    EXPECT_NEAR(one.p[0], all.p[i], 1e-5);
+    EXPECT_LT((one.reached[0].matrix() - all.reached[i].matrix()).norm(), 1e-5);
+  }
+}
+
+TEST(PreconditionTraining, SaveLoadGivesIdenticalScores) {
+  const TrainingSet set = testing::synthetic_set(2, 6, 4);
+  PreconditionModel model;
+  ASSERT_TRUE(train_model(set, set, tiny_options(ModelVariant::kFull, 2, 5), &model).ok());
+  const std::string path = ::testing::TempDir() + "/roundtrip.spm";
+  ASSERT_TRUE(model.save(path).ok());
+  PreconditionModel loaded;
+  const ModelResult lr = loaded.load(path);
+  ASSERT_TRUE(lr.ok()) << lr.message;
+  EXPECT_EQ(loaded.info().variant, ModelVariant::kFull);
+  EXPECT_EQ(loaded.info().sizes, model.info().sizes);
+  EXPECT_EQ(loaded.info().threshold, model.info().threshold);
+  const auto params = params_of_scene(set, 1);
+  const ScoreResult a = model.score(set.scenes[1].state, params);
+  const ScoreResult b = loaded.score(set.scenes[1].state, params);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a.p, b.p);
+  std::filesystem::remove(path);
+}
+
+TEST(PreconditionTraining, SeededTrainingIsReproducible) {
+  const TrainingSet set = testing::synthetic_set(3, 6, 6);
+  PreconditionModel a, b, c;
+  const TrainResult ra = train_model(set, set, tiny_options(ModelVariant::kFull, 3, 11), &a);
+  const TrainResult rb = train_model(set, set, tiny_options(ModelVariant::kFull, 3, 11), &b);
+  const TrainResult rc = train_model(set, set, tiny_options(ModelVariant::kFull, 3, 12), &c);
+  ASSERT_TRUE(ra.ok() && rb.ok() && rc.ok());
+  EXPECT_EQ(ra.epochs.back().train_loss, rb.epochs.back().train_loss);
+  const auto params = params_of_scene(set, 0);
+  const ScoreResult pa = a.score(set.scenes[0].state, params);
+  const ScoreResult pb = b.score(set.scenes[0].state, params);
+  const ScoreResult pc = c.score(set.scenes[0].state, params);
+  EXPECT_EQ(pa.p, pb.p);
+  EXPECT_NE(pa.p, pc.p);  // another seed is another model
+}
+
+TEST(PreconditionTraining, DynLearnsTheReachedPose) {
+  const TrainingSet set = testing::synthetic_set(4, 8, 7);
+  PreconditionModel model;
+  TrainOptions o = tiny_options(ModelVariant::kDyn, 40, 2);
+  const TrainResult r = train_model(set, set, o, &model);
+  ASSERT_TRUE(r.ok()) << r.message;
+  // Every positive falls 1 cm short of its subgoal: the head must do better than the subgoal.
+  EXPECT_LT(r.epochs[r.best_epoch - 1].validation_add_m, 0.006);
+}
+
+TEST(PreconditionTraining, NoParamsIgnoresTheParameter) {
+  const TrainingSet set = testing::synthetic_set(2, 6, 8);
+  PreconditionModel model;
+  ASSERT_TRUE(train_model(set, set, tiny_options(ModelVariant::kNoParams, 2, 1), &model).ok());
+  const ScoreResult r = model.score(set.scenes[0].state, params_of_scene(set, 0));
+  ASSERT_TRUE(r.ok());
+  for (double p : r.p) EXPECT_DOUBLE_EQ(p, r.p[0]);
+}
+
+TEST(PreconditionTraining, ScoreRejectsBadInput) {
+  const TrainingSet set = testing::synthetic_set(1, 2, 9);
+  PreconditionModel unloaded;
+  EXPECT_EQ(unloaded.score(set.scenes[0].state, {set.examples[0].param}).status,
+            ModelStatus::kNotLoaded);
+  PreconditionModel model;
+  ASSERT_TRUE(train_model(set, set, tiny_options(ModelVariant::kFull, 1, 1), &model).ok());
+  StateCloud empty = set.scenes[0].state;
+  empty.object_points.clear();
+  EXPECT_EQ(model.score(empty, {set.examples[0].param}).status, ModelStatus::kBadInput);
+  StateCloud mismatched = set.scenes[0].state;
+  mismatched.environment_segments.pop_back();
+  EXPECT_EQ(model.score(mismatched, {set.examples[0].param}).status, ModelStatus::kBadInput);
+}
+
+}  // namespace
+}  // namespace shelfplan::precondition
