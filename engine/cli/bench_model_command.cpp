@@ -7,9 +7,11 @@
 #include <random>
 
 #include "engine/cli/command.h"
+#include "engine/cli/model_options.h"
 #include "engine/cli/output.h"
 #include "geometry/input_error.h"
 #include "optim/precondition/precondition_model.h"
+#include "optim/precondition/trainer.h"
 #include "optim/precondition/training_set.h"
 
 namespace shelfplan::cli {
@@ -45,7 +47,8 @@ std::vector<HfvcParameter> random_params(const Pose& object, int n, std::mt19937
     HfvcParameter p;
     p.subgoal = object;
     p.subgoal.translation() += Eigen::Vector3d(0.08 * u(rng), 0.08 * u(rng), 0);
-    p.subgoal.linear() = Eigen::AngleAxisd(0.5 * u(rng), Eigen::Vector3d::UnitZ()) * object.linear();
+    p.subgoal.linear() =
+        Eigen::AngleAxisd(0.5 * u(rng), Eigen::Vector3d::UnitZ()) * object.linear();
     p.contact_point = Eigen::Vector3d(0.03 * u(rng), 0.05 * u(rng), 0.08 * u(rng));
     p.contact_normal = p.contact_point.normalized();
     out.push_back(p);
@@ -63,9 +66,20 @@ class BenchModelCommand : public Command {
  public:
   void configure(CLI::App& app) override {
     app.add_option("--model", model_, "Model file (default: the shipped model)");
-    app.add_option("--data", data_, "Take the states from these shards (default: a procedural scene)");
+    app.add_option("--data", data_,
+                   "Take the states from these shards (default: a procedural scene)");
     app.add_option("--threads", threads_, "Torch threads")->check(CLI::Range(1, 64));
     app.add_option("--repeat", repeat_, "Timed calls per batch size")->check(CLI::Range(3, 100000));
+    app.add_option("--train-examples", train_examples_,
+                   "Also time one training epoch on this many procedural examples (random "
+                   "labels; a speed measurement only, the model is thrown away)")
+        ->check(CLI::Range(0, 1000000));
+    app.add_flag("--fresh", fresh_,
+                 "Do not load a model: time a network of --variant and the size options whose "
+                 "weights come from the timed training epoch (speed does not depend on weights)");
+    app.add_option("--variant", variant_, "With --fresh: full | no-params | dyn")
+        ->check(CLI::IsMember({"full", "no-params", "dyn"}));
+    add_size_options(app, &sizes_);
     app.add_option("--batches", batches_, "Parameters per call (one row each)")
         ->delimiter(',')
         ->check(CLI::Range(1, 100000));
@@ -75,8 +89,22 @@ class BenchModelCommand : public Command {
     Progress progress(common.quiet);
     PreconditionModel::set_threads(threads_);
     PreconditionModel model;
-    if (const ModelResult r = model.load(model_); !r.ok())
+    nlohmann::json training = nullptr;
+    if (fresh_) {
+      if (const std::string bad = sizes_.validate(); !bad.empty())
+        throw InputError("", 0, 0, "--sizes", bad);
+      ModelInfo info;
+      info.variant = *parse_variant(variant_);
+      info.sizes = sizes_;
+      if (train_examples_ == 0) train_examples_ = 1024;
+      training = time_training(info, common, progress, &model);
+      model_ = "(fresh)";
+    } else if (const ModelResult r = model.load(model_); !r.ok()) {
       throw InputError(model_, 0, 0, "--model", r.message);
+    } else if (train_examples_ > 0) {
+      PreconditionModel scratch;
+      training = time_training(model.info(), common, progress, &scratch);
+    }
     std::mt19937_64 rng(common.seed);
     std::vector<StateCloud> states;
     if (!data_.empty()) {
@@ -110,11 +138,14 @@ class BenchModelCommand : public Command {
       progress.done();
       const double med = median(ms), lo = *std::min_element(ms.begin(), ms.end());
       std::printf("%10d %14.3f %14.3f %16.0f\n", batch, med, lo, batch / (med / 1000));
-      rows.push_back({{"batch", batch}, {"median_ms", med}, {"min_ms", lo},
+      rows.push_back({{"batch", batch},
+                      {"median_ms", med},
+                      {"min_ms", lo},
                       {"median_scores_per_s", batch / (med / 1000)}});
     }
     if (!common.json_path.empty())
-      write_json_file(common.json_path, {{"model", model_},
+      write_json_file(common.json_path, {{"training", training},
+                                         {"model", model_},
                                          {"variant", to_string(model.info().variant)},
                                          {"threads", threads_},
                                          {"repeat", repeat_},
@@ -124,8 +155,46 @@ class BenchModelCommand : public Command {
   }
 
  private:
+  // One epoch of training with the model's variant and sizes on procedural states.
+  nlohmann::json time_training(const ModelInfo& info, const CommonOptions& common,
+                               const Progress& progress, PreconditionModel* out) const {
+    std::mt19937_64 rng(common.seed + 1);
+    TrainingSet set;
+    for (int s = 0; s < std::max(1, train_examples_ / 16); ++s) {
+      set.scenes.push_back(
+          {procedural_state(rng), Eigen::Vector3d::Ones(), false, "procedural", ""});
+      for (const HfvcParameter& p : random_params(set.scenes.back().state.object_pose, 16, rng))
+        set.examples.push_back(
+            {static_cast<uint32_t>(s), p, rng() % 2 == 0, p.subgoal, "procedural"});
+    }
+    TrainOptions o;
+    o.variant = info.variant;
+    o.sizes = info.sizes;
+    o.epochs = 1;
+    o.threads = threads_;
+    o.seed = common.seed;
+    o.on_batch = [&](int, size_t done, size_t total, double) {
+      if (done % 640 < 64 || done == total) progress.step(done, total, "training epoch");
+    };
+    const TrainResult r = train_model(set, set, o, out);
+    progress.done();
+    if (!r.ok()) throw InputError("", 0, 0, "--train-examples", r.message);
+    const double rate = set.examples.size() / r.epochs[0].seconds;
+    std::printf(
+        "training   %zu examples, 1 epoch (+ validation on the same) in %.1f s: %.0f "
+        "examples/s, %d thread(s)\n",
+        set.examples.size(), r.epochs[0].seconds, rate, threads_);
+    return {{"examples", set.examples.size()},
+            {"epoch_seconds", r.epochs[0].seconds},
+            {"examples_per_s", rate}};
+  }
+
+  int train_examples_ = 0;
+  bool fresh_ = false;
+  std::string variant_ = "full";
+  ModelSizes sizes_;
   std::string model_ = default_model_path(), data_;
-  int threads_ = 2, repeat_ = 30;
+  int threads_ = 1, repeat_ = 30;
   std::vector<int> batches_ = {1, 16, 64, 256, 736};
 };
 

@@ -16,9 +16,16 @@ namespace {
 using namespace precondition;
 
 nlohmann::json metrics_json(const BinaryMetrics& m) {
-  return {{"examples", m.examples}, {"positives", m.positives}, {"accuracy", m.accuracy},
-          {"precision", m.precision}, {"recall", m.recall},    {"tnr", m.tnr},
-          {"tp", m.tp}, {"fp", m.fp}, {"tn", m.tn}, {"fn", m.fn}};
+  return {{"examples", m.examples},
+          {"positives", m.positives},
+          {"accuracy", m.accuracy},
+          {"precision", m.precision},
+          {"recall", m.recall},
+          {"tnr", m.tnr},
+          {"tp", m.tp},
+          {"fp", m.fp},
+          {"tn", m.tn},
+          {"fn", m.fn}};
 }
 
 void print_row(const std::string& name, const BinaryMetrics& m) {
@@ -30,7 +37,8 @@ void print_row(const std::string& name, const BinaryMetrics& m) {
 class EvalModelCommand : public Command {
  public:
   void configure(CLI::App& app) override {
-    app.add_option("--data", data_, "Directory of gen-data shards (*.h5), from a seed the model never saw")
+    app.add_option("--data", data_,
+                   "Directory of gen-data shards (*.h5), from a seed the model never saw")
         ->required();
     app.add_option("--model", model_, "Model file (default: the shipped model)");
     app.add_option("--png", png_dir_,
@@ -72,7 +80,8 @@ class EvalModelCommand : public Command {
     std::printf("precision   %.1f %%\n", 100 * m.precision);
     std::printf("recall      %.1f %%\n", 100 * m.recall);
     std::printf("tnr         %.1f %%\n", 100 * m.tnr);
-    std::printf("positives   %.1f %% of the examples\n", 100.0 * m.positives / std::max<size_t>(1, m.examples));
+    std::printf("positives   %.1f %% of the examples\n",
+                100.0 * m.positives / std::max<size_t>(1, m.examples));
     std::printf("ece         %.4f (10 bins)   brier %.4f   auc %.4f\n", e.ece, e.brier, e.auc);
     if (e.add_examples)
       std::printf("dyn ADD     %.2f cm predicted vs %.2f cm subgoal, over %zu positives\n",
@@ -84,19 +93,27 @@ class EvalModelCommand : public Command {
     std::printf("\n  reliability: p bin, examples, mean p, positive rate\n");
     for (const ReliabilityBin& b : e.reliability)
       if (b.count)
-        std::printf("  [%.1f, %.1f) %7zu  %.3f  %.3f\n", b.lo, b.hi, b.count, b.mean_p, b.positive_rate);
+        std::printf("  [%.1f, %.1f) %7zu  %.3f  %.3f\n", b.lo, b.hi, b.count, b.mean_p,
+                    b.positive_rate);
   }
 
   nlohmann::json to_json(const Evaluation& e, const PreconditionModel& model) const {
-    nlohmann::json by_type, by_region, bins = nlohmann::json::array(), curve = nlohmann::json::array();
+    nlohmann::json by_type, by_region, bins = nlohmann::json::array(),
+                                       curve = nlohmann::json::array();
     for (const auto& [k, v] : e.by_type) by_type[k] = metrics_json(v);
     for (const auto& [k, v] : e.by_region) by_region[k] = metrics_json(v);
     for (const ReliabilityBin& b : e.reliability)
-      bins.push_back({{"lo", b.lo}, {"hi", b.hi}, {"count", b.count}, {"mean_p", b.mean_p},
+      bins.push_back({{"lo", b.lo},
+                      {"hi", b.hi},
+                      {"count", b.count},
+                      {"mean_p", b.mean_p},
                       {"positive_rate", b.positive_rate}});
     for (const CurvePoint& c : e.curve)
-      curve.push_back({{"threshold", c.threshold}, {"tpr", c.tpr}, {"tnr", c.tnr},
-                       {"precision", c.precision}, {"recall", c.recall}});
+      curve.push_back({{"threshold", c.threshold},
+                       {"tpr", c.tpr},
+                       {"tnr", c.tnr},
+                       {"precision", c.precision},
+                       {"recall", c.recall}});
     nlohmann::json j = {{"model", model_},
                         {"variant", to_string(model.info().variant)},
                         {"data", data_},
@@ -125,9 +142,15 @@ class EvalModelCommand : public Command {
     std::error_code ec;
     std::filesystem::create_directories(png_dir_, ec);
     if (ec) throw InputError(png_dir_, 0, 0, "--png", "cannot create directory: " + ec.message());
-    const std::string square = "set size square\nset xrange [0:1]\nset yrange [0:1]\nset key bottom right";
+    const std::string square =
+        "set size square\nset xrange [0:1]\nset yrange [0:1]\nset key bottom right";
     PlotSpec rel{"reliability diagram (ECE " + std::to_string(e.ece).substr(0, 6) + ")",
-                 "predicted p", "observed success rate", {}, square, 700, 700};
+                 "predicted p",
+                 "observed success rate",
+                 {},
+                 square,
+                 700,
+                 700};
     PlotSeries bins{"model", {}, {}, "linespoints lw 2 pt 7"};
     for (const ReliabilityBin& b : e.reliability)
       if (b.count) bins.x.push_back(b.mean_p), bins.y.push_back(b.positive_rate);
@@ -140,23 +163,43 @@ class EvalModelCommand : public Command {
       r2.x.push_back(c.recall), r2.y.push_back(c.precision);
     }
     const BinaryMetrics& m = e.overall;
-    roc.series = {r1, {"threshold " + std::to_string(e.threshold).substr(0, 4), {m.tnr}, {m.recall}, "points pt 7 ps 2"}};
-    pr.series = {r2, {"threshold " + std::to_string(e.threshold).substr(0, 4), {m.recall}, {m.precision}, "points pt 7 ps 2"}};
+    roc.series = {r1,
+                  {"threshold " + std::to_string(e.threshold).substr(0, 4),
+                   {m.tnr},
+                   {m.recall},
+                   "points pt 7 ps 2"}};
+    pr.series = {r2,
+                 {"threshold " + std::to_string(e.threshold).substr(0, 4),
+                  {m.recall},
+                  {m.precision},
+                  "points pt 7 ps 2"}};
     // Figure 11: precision and recall per segment, one labelled point each.
-    PlotSpec seg{"precision vs recall by segment (threshold " + std::to_string(e.threshold).substr(0, 4) + ")",
-                 "recall", "precision", {}, square + "\nset key outside right", 1000, 700};
+    PlotSpec seg{"precision vs recall by segment (threshold " +
+                     std::to_string(e.threshold).substr(0, 4) + ")",
+                 "recall",
+                 "precision",
+                 {},
+                 square + "\nset key outside right",
+                 1000,
+                 700};
     for (const auto* group : {&e.by_region, &e.by_type})
       for (const auto& [k, v] : *group)
-        if (v.examples) seg.series.push_back({k + " (" + std::to_string(v.examples) + ")", {v.recall}, {v.precision}, "points pt 7 ps 2"});
-    for (const auto& [name, spec] : {std::pair{"reliability.png", &rel}, {"tpr_tnr.png", &roc},
-                                     {"precision_recall.png", &pr}, {"breakdown.png", &seg}}) {
+        if (v.examples)
+          seg.series.push_back({k + " (" + std::to_string(v.examples) + ")",
+                                {v.recall},
+                                {v.precision},
+                                "points pt 7 ps 2"});
+    for (const auto& [name, spec] : {std::pair{"reliability.png", &rel},
+                                     {"tpr_tnr.png", &roc},
+                                     {"precision_recall.png", &pr},
+                                     {"breakdown.png", &seg}}) {
       const std::string err = plot_png(png_dir_ + "/" + name, *spec);
       if (!err.empty()) throw InputError(png_dir_, 0, 0, "--png", err);
     }
   }
 
   std::string data_, model_ = default_model_path(), png_dir_;
-  int threads_ = 2;
+  int threads_ = 1;
 };
 
 }  // namespace

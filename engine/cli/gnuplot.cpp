@@ -32,7 +32,8 @@ std::string plot_png(const std::string& png, const PlotSpec& spec) {
     std::ofstream d(data);
     if (!d) return "cannot write " + data;
     for (const PlotSeries& s : spec.series) {
-      for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) d << s.x[i] << ' ' << s.y[i] << '\n';
+      for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
+        d << s.x[i] << ' ' << s.y[i] << '\n';
       d << "\n\n";  // gnuplot data blocks, selected with `index`
     }
   }
@@ -69,7 +70,8 @@ std::string plot_png(const std::string& png, const PlotSpec& spec) {
   const int rc = ::pclose(pipe);
   if (rc != 0 || !std::filesystem::exists(image)) {
     cleanup();
-    return "gnuplot failed for " + png + (output.empty() ? " (is gnuplot-nox installed?)" : ": " + output);
+    return "gnuplot failed for " + png +
+           (output.empty() ? " (is gnuplot-nox installed?)" : ": " + output);
   }
   std::error_code ec;
   std::filesystem::rename(image, png, ec);

@@ -32,7 +32,8 @@ class TrainCommand : public Command {
     app.add_option("--variant", variant_, "full | no-params | dyn")
         ->check(CLI::IsMember({"full", "no-params", "dyn"}));
     app.add_option("--epochs", options_.epochs, "Training epochs")->check(CLI::Range(1, 1000));
-    app.add_option("--batch", options_.batch_size, "Examples per batch")->check(CLI::Range(1, 4096));
+    app.add_option("--batch", options_.batch_size, "Examples per batch")
+        ->check(CLI::Range(1, 4096));
     app.add_option("--lr", options_.learning_rate, "Adam learning rate")
         ->check(CLI::Range(1e-6, 1.0));
     app.add_option("--weight-decay", options_.weight_decay, "Adam weight decay")
@@ -41,7 +42,8 @@ class TrainCommand : public Command {
     app.add_option("--held-out", held_out_,
                    "Fraction of examples held out for validation (extreme object scales)")
         ->check(CLI::Range(0.01, 0.5));
-    app.add_option("--loss-png", loss_png_, "Loss curve PNG (default: MODEL without .spm + _loss.png)");
+    app.add_option("--loss-png", loss_png_,
+                   "Loss curve PNG (default: MODEL without .spm + _loss.png)");
     app.add_option("--max-examples", max_examples_,
                    "Use at most this many training examples (0 = all; for quick runs)");
     add_size_options(app, &options_.sizes);
@@ -62,7 +64,8 @@ class TrainCommand : public Command {
     progress.line("reading " + data_);
     const LoadSummary load = load_training_dir(data_, &all);
     if (!load.ok) throw InputError(data_, 0, 0, "--data", load.message);
-    if (max_examples_ > 0 && all.examples.size() > max_examples_) all.examples.resize(max_examples_);
+    if (max_examples_ > 0 && all.examples.size() > max_examples_)
+      all.examples.resize(max_examples_);
     TrainingSet train, validation;
     split_by_scale(all, held_out_, &train, &validation);
     if (train.examples.empty() || validation.examples.empty())
@@ -85,7 +88,8 @@ class TrainCommand : public Command {
     std::vector<EpochReport> reports;
     std::string save_error;
     options_.on_batch = [&](int epoch, size_t done, size_t total, double loss) {
-      if (done % (options_.batch_size * 20) < static_cast<size_t>(options_.batch_size) || done == total) {
+      if (done % (options_.batch_size * 20) < static_cast<size_t>(options_.batch_size) ||
+          done == total) {
         char b[128];
         std::snprintf(b, sizeof b, "epoch %d/%d  %zu/%zu examples  loss %.4f", epoch,
                       options_.epochs, done, total, loss);
@@ -96,14 +100,15 @@ class TrainCommand : public Command {
       progress.done();
       reports.push_back(r);
       char b[256];
-      std::snprintf(b, sizeof b,
-                    "epoch %3d/%d  train loss %.4f acc %s  val loss %.4f acc %s%s  %.1f s%s",
-                    r.epoch, options_.epochs, r.train_loss, pct(r.train_accuracy).c_str(),
-                    r.validation_loss, pct(r.validation_accuracy).c_str(),
-                    options_.variant == ModelVariant::kDyn
-                        ? ("  val ADD " + std::to_string(r.validation_add_m * 100).substr(0, 5) + " cm").c_str()
-                        : "",
-                    r.seconds, r.best ? "  * best, saved" : "");
+      std::snprintf(
+          b, sizeof b, "epoch %3d/%d  train loss %.4f acc %s  val loss %.4f acc %s%s  %.1f s%s",
+          r.epoch, options_.epochs, r.train_loss, pct(r.train_accuracy).c_str(), r.validation_loss,
+          pct(r.validation_accuracy).c_str(),
+          options_.variant == ModelVariant::kDyn
+              ? ("  val ADD " + std::to_string(r.validation_add_m * 100).substr(0, 5) + " cm")
+                    .c_str()
+              : "",
+          r.seconds, r.best ? "  * best, saved" : "");
       progress.line(b);
       if (r.best) {
         const ModelResult s = best.save(out_);
@@ -114,7 +119,8 @@ class TrainCommand : public Command {
     const TrainResult result = train_model(train, validation, options_, &model);
     if (!result.ok()) throw InputError(data_, 0, 0, "--data", result.message);
     if (!save_error.empty()) throw InputError(out_, 0, 0, "--out", save_error);
-    if (const ModelResult s = model.save(out_); !s.ok()) throw InputError(out_, 0, 0, "--out", s.message);
+    if (const ModelResult s = model.save(out_); !s.ok())
+      throw InputError(out_, 0, 0, "--out", s.message);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
     const std::string plot_error = plot_loss(result.epochs);
@@ -140,16 +146,15 @@ class TrainCommand : public Command {
                           {"validation_accuracy", r.validation_accuracy},
                           {"validation_add_m", r.validation_add_m},
                           {"seconds", r.seconds}});
-      write_json_file(common.json_path,
-                      {{"model", out_},
-                       {"variant", to_string(options_.variant)},
-                       {"train_examples", train.examples.size()},
-                       {"validation_examples", validation.examples.size()},
-                       {"best_epoch", result.best_epoch},
-                       {"threshold", model.info().threshold},
-                       {"training_seconds", result.seconds},
-                       {"threads", options_.threads},
-                       {"epochs", epochs}});
+      write_json_file(common.json_path, {{"model", out_},
+                                         {"variant", to_string(options_.variant)},
+                                         {"train_examples", train.examples.size()},
+                                         {"validation_examples", validation.examples.size()},
+                                         {"best_epoch", result.best_epoch},
+                                         {"threshold", model.info().threshold},
+                                         {"training_seconds", result.seconds},
+                                         {"threads", options_.threads},
+                                         {"epochs", epochs}});
     }
     return kExitOk;
   }
@@ -160,7 +165,8 @@ class TrainCommand : public Command {
     spec.title = "precondition model (" + variant_ + "): loss per epoch";
     spec.xlabel = "epoch";
     spec.ylabel = "class-balanced BCE";
-    PlotSeries tr{"train", {}, {}, "linespoints lw 2 pt 7"}, va{"validation", {}, {}, "linespoints lw 2 pt 5"};
+    PlotSeries tr{"train", {}, {}, "linespoints lw 2 pt 7"},
+        va{"validation", {}, {}, "linespoints lw 2 pt 5"};
     for (const EpochReport& r : epochs) {
       tr.x.push_back(r.epoch), tr.y.push_back(r.train_loss);
       va.x.push_back(r.epoch), va.y.push_back(r.validation_loss);
@@ -177,6 +183,7 @@ class TrainCommand : public Command {
 
 }  // namespace
 
-SHELFPLAN_REGISTER_COMMAND(TrainCommand, "train", "Train the HFVC precondition model on gen-data shards")
+SHELFPLAN_REGISTER_COMMAND(TrainCommand, "train",
+                           "Train the HFVC precondition model on gen-data shards")
 
 }  // namespace shelfplan::cli

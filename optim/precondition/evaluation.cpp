@@ -6,7 +6,9 @@
 namespace shelfplan::precondition {
 namespace {
 
-double ratio(size_t a, size_t b) { return b ? static_cast<double>(a) / static_cast<double>(b) : 0.0; }
+double ratio(size_t a, size_t b) {
+  return b ? static_cast<double>(a) / static_cast<double>(b) : 0.0;
+}
 
 }  // namespace
 
@@ -92,7 +94,8 @@ Evaluation evaluate(const std::vector<ScoredExample>& xs, double threshold) {
   }
   for (const auto& [k, v] : types) e.by_type[k] = binary_metrics(v, threshold);
   for (const auto& [k, v] : regions) e.by_region[k] = binary_metrics(v, threshold);
-  if (e.add_examples) e.add_predicted_m = add_p / e.add_examples, e.add_subgoal_m = add_s / e.add_examples;
+  if (e.add_examples)
+    e.add_predicted_m = add_p / e.add_examples, e.add_subgoal_m = add_s / e.add_examples;
   return e;
 }
 

@@ -49,8 +49,8 @@ EncodedCloud encode_cloud(const std::vector<Eigen::Vector3f>& points,
     const Eigen::Vector3f p = (points[pick[i]] - o) / static_cast<float>(kPositionScale);
     float* f = &c.features[static_cast<size_t>(i) * kPointFeatures];
     for (int a = 0; a < 3; ++a) f[a] = xyz[3 * i + a] = p[a];
-    const int seg = segments ? static_cast<int>((*segments)[pick[i]])
-                             : static_cast<int>(SegmentLabel::kObject);
+    const int seg =
+        segments ? static_cast<int>((*segments)[pick[i]]) : static_cast<int>(SegmentLabel::kObject);
     f[3 + std::clamp(seg, 0, kSegmentFeatures - 1)] = 1.0f;
   }
   const std::vector<int> centre = farthest_point_sample(xyz, want, centers);
@@ -82,7 +82,8 @@ EncodedCloud encode_cloud(const std::vector<Eigen::Vector3f>& points,
 std::vector<float> EncodedCloud::position() const {
   std::vector<float> out(static_cast<size_t>(points) * 3);
   for (int i = 0; i < points; ++i)
-    for (int a = 0; a < 3; ++a) out[3 * i + a] = features[static_cast<size_t>(i) * kPointFeatures + a];
+    for (int a = 0; a < 3; ++a)
+      out[3 * i + a] = features[static_cast<size_t>(i) * kPointFeatures + a];
   return out;
 }
 
@@ -114,7 +115,8 @@ EncodedState encode_state(const StateCloud& state, const ModelSizes& sizes, uint
 std::array<float, kParamFeatures> parameter_features(const Pose& object_pose,
                                                      const HfvcParameter& param) {
   const Eigen::Matrix3d R = object_pose.rotation();
-  const Eigen::Vector3d t = (param.subgoal.translation() - object_pose.translation()) / kPositionScale;
+  const Eigen::Vector3d t =
+      (param.subgoal.translation() - object_pose.translation()) / kPositionScale;
   const Eigen::Matrix3d dR = param.subgoal.rotation() * R.transpose();  // world-aligned delta
   const Eigen::Vector3d c = R * param.contact_point / kPositionScale;
   const Eigen::Vector3d n = R * param.contact_normal.normalized();
@@ -161,8 +163,8 @@ void dyn_targets(const EncodedCloud& object, const Pose& object_pose, const Pose
   for (int i = 0; i < object.points; ++i) {
     const Eigen::Vector3d x(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
     const Eigen::Vector3d ys = to_sg * x, zs = to_re * x + shift;
-    for (int a = 0; a < 3; ++a) (*y)[3 * i + a] = static_cast<float>(ys[a]),
-                                (*z)[3 * i + a] = static_cast<float>(zs[a]);
+    for (int a = 0; a < 3; ++a)
+      (*y)[3 * i + a] = static_cast<float>(ys[a]), (*z)[3 * i + a] = static_cast<float>(zs[a]);
   }
 }
 
@@ -170,9 +172,8 @@ Pose dyn_reached_pose(const Pose& subgoal, const float output[6]) {
   const Eigen::Vector3d t(output[0], output[1], output[2]);
   const Eigen::Vector3d w(output[3], output[4], output[5]);
   const double angle = w.norm();
-  const Eigen::Matrix3d dR = angle > 1e-12
-                                 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix()
-                                 : Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d dR = angle > 1e-12 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix()
+                                           : Eigen::Matrix3d::Identity();
   Pose out = Pose::Identity();
   out.linear() = dR * subgoal.rotation();
   out.translation() = subgoal.translation() + t * kPositionScale;

@@ -15,10 +15,10 @@ namespace shelfplan::precondition {
 // One point set after subsampling and grouping; flat row-major arrays.
 struct EncodedCloud {
   int points = 0, centers = 0, neighbours = 0;
-  std::vector<float> features;         // points x (3 + 9): scaled position, segment one-hot
-  std::vector<int64_t> neighbour;      // centers x neighbours: point indices
-  std::vector<float> relative;         // centers x neighbours x 3: x_j - c (scaled)
-  std::vector<float> center_position;  // centers x 3 (scaled)
+  std::vector<float> features;          // points x (3 + 9): scaled position, segment one-hot
+  std::vector<int64_t> neighbour;       // centers x neighbours: point indices
+  std::vector<float> relative;          // centers x neighbours x 3: x_j - c (scaled)
+  std::vector<float> center_position;   // centers x 3 (scaled)
   std::vector<float> position() const;  // points x 3, the first three feature columns
 };
 

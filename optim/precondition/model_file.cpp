@@ -15,7 +15,8 @@ constexpr size_t kFixedHeader = 24;
 
 template <typename T>
 void put(std::string* out, T value) {
-  for (size_t i = 0; i < sizeof(T); ++i) out->push_back(static_cast<char>((value >> (8 * i)) & 0xff));
+  for (size_t i = 0; i < sizeof(T); ++i)
+    out->push_back(static_cast<char>((value >> (8 * i)) & 0xff));
 }
 
 template <typename T>
@@ -31,10 +32,14 @@ ModelResult fail(ModelStatus s, const std::string& path, const std::string& what
 }
 
 nlohmann::json sizes_json(const ModelSizes& s) {
-  return {{"object_points", s.object_points}, {"environment_points", s.environment_points},
-          {"centers", s.centers},             {"neighbours", s.neighbours},
-          {"point_width", s.point_width},     {"group_width", s.group_width},
-          {"center_width", s.center_width},   {"global_width", s.global_width},
+  return {{"object_points", s.object_points},
+          {"environment_points", s.environment_points},
+          {"centers", s.centers},
+          {"neighbours", s.neighbours},
+          {"point_width", s.point_width},
+          {"group_width", s.group_width},
+          {"center_width", s.center_width},
+          {"global_width", s.global_width},
           {"head_width", s.head_width}};
 }
 
@@ -53,19 +58,18 @@ ModelSizes sizes_from_json(const nlohmann::json& j) {
 }
 
 std::string header_text(const ModelInfo& info) {
-  const nlohmann::json j = {
-      {"variant", to_string(info.variant)},
-      {"sizes", sizes_json(info.sizes)},
-      {"features",
-       {{"position", kPositionFeatures},
-        {"segment", kSegmentFeatures},
-        {"parameter", kParamFeatures},
-        {"position_scale_m", kPositionScale}}},
-      {"param_mean", info.param_mean},
-      {"param_std", info.param_std},
-      {"threshold", info.threshold},
-      {"calibration", {{"a", info.calibration_a}, {"b", info.calibration_b}}},
-      {"trained_on", info.trained_on}};
+  const nlohmann::json j = {{"variant", to_string(info.variant)},
+                            {"sizes", sizes_json(info.sizes)},
+                            {"features",
+                             {{"position", kPositionFeatures},
+                              {"segment", kSegmentFeatures},
+                              {"parameter", kParamFeatures},
+                              {"position_scale_m", kPositionScale}}},
+                            {"param_mean", info.param_mean},
+                            {"param_std", info.param_std},
+                            {"threshold", info.threshold},
+                            {"calibration", {{"a", info.calibration_a}, {"b", info.calibration_b}}},
+                            {"trained_on", info.trained_on}};
   return j.dump();
 }
 
@@ -80,8 +84,9 @@ ModelResult parse_header(const std::string& path, const std::string& text, Model
   std::string field = "variant";
   try {
     const auto variant = parse_variant(j.at("variant").get<std::string>());
-    if (!variant) return fail(ModelStatus::kIncompatible, path, "header field variant: unknown '" +
-                                                                    j.at("variant").get<std::string>() + "'");
+    if (!variant)
+      return fail(ModelStatus::kIncompatible, path,
+                  "header field variant: unknown '" + j.at("variant").get<std::string>() + "'");
     info->variant = *variant;
     field = "sizes";
     info->sizes = sizes_from_json(j.at("sizes"));

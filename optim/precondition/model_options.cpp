@@ -7,9 +7,12 @@ namespace shelfplan::precondition {
 
 const char* to_string(ModelVariant variant) {
   switch (variant) {
-    case ModelVariant::kFull: return "full";
-    case ModelVariant::kNoParams: return "no-params";
-    case ModelVariant::kDyn: return "dyn";
+    case ModelVariant::kFull:
+      return "full";
+    case ModelVariant::kNoParams:
+      return "no-params";
+    case ModelVariant::kDyn:
+      return "dyn";
   }
   return "?";
 }
@@ -36,15 +39,24 @@ std::string ModelSizes::validate() const {
 
 const char* to_string(ModelStatus status) {
   switch (status) {
-    case ModelStatus::kOk: return "ok";
-    case ModelStatus::kMissing: return "missing";
-    case ModelStatus::kTruncated: return "truncated";
-    case ModelStatus::kBadMagic: return "bad_magic";
-    case ModelStatus::kBadVersion: return "bad_version";
-    case ModelStatus::kBadChecksum: return "bad_checksum";
-    case ModelStatus::kIncompatible: return "incompatible";
-    case ModelStatus::kBadInput: return "bad_input";
-    case ModelStatus::kNotLoaded: return "not_loaded";
+    case ModelStatus::kOk:
+      return "ok";
+    case ModelStatus::kMissing:
+      return "missing";
+    case ModelStatus::kTruncated:
+      return "truncated";
+    case ModelStatus::kBadMagic:
+      return "bad_magic";
+    case ModelStatus::kBadVersion:
+      return "bad_version";
+    case ModelStatus::kBadChecksum:
+      return "bad_checksum";
+    case ModelStatus::kIncompatible:
+      return "incompatible";
+    case ModelStatus::kBadInput:
+      return "bad_input";
+    case ModelStatus::kNotLoaded:
+      return "not_loaded";
   }
   return "?";
 }

@@ -35,11 +35,12 @@ struct ModelSizes {
   int environment_points = 256;
   int centers = 32;
   int neighbours = 16;
-  int point_width = 32;
-  int group_width = 64;
-  int center_width = 128;
-  int global_width = 128;
-  int head_width = 128;
+  // Widths measured to fit the budgets on this 2-core machine (docs/learning.md).
+  int point_width = 16;
+  int group_width = 32;
+  int center_width = 64;
+  int global_width = 64;
+  int head_width = 64;
 
   bool operator==(const ModelSizes&) const = default;
   // Empty when valid, else what is wrong.

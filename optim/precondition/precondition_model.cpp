@@ -1,7 +1,10 @@
 // The network, its serialisation and batched scoring: one of the two translation units of this
 // folder that include torch (the other is trainer.cpp).
+#include <malloc.h>
+
 #include <cmath>
 #include <cstring>
+#include <mutex>
 #include <sstream>
 
 #include "optim/precondition/model_file.h"
@@ -19,13 +22,24 @@ nn::Linear linear(int in, int out, bool bias = true) {
 constexpr int kPointInputs = kPositionFeatures + kSegmentFeatures;
 // Scoring subsamples each state with this seed, so a state always gets the same scores.
 constexpr uint64_t kScoreSeed = 0x5eed;
+constexpr int64_t kScoreChunk = 32;
+
+// glibc hands large blocks back to the kernel on free, so every forward pass faulted its
+// tensors in again (a quarter of the scoring time in page faults, measured with perf). Keep
+// freed memory in the heap instead; process-wide, set once by the first model.
+void keep_freed_memory() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  });
+}
 
 // Rows of `values` (B x N x C) picked by `index` (S x M x K, S = 1 or B): B x M x K x C.
 torch::Tensor gather_points(const torch::Tensor& values, const torch::Tensor& index) {
   const int64_t B = values.size(0), C = values.size(2);
   const int64_t M = index.size(1), K = index.size(2);
-  if (index.size(0) == 1)
-    return values.index_select(1, index.reshape({-1})).view({B, M, K, C});
+  if (index.size(0) == 1) return values.index_select(1, index.reshape({-1})).view({B, M, K, C});
   const torch::Tensor idx = index.reshape({B, M * K, 1}).expand({B, M * K, C});
   return torch::gather(values, 1, idx).view({B, M, K, C});
 }
@@ -64,19 +78,19 @@ BranchImpl::BranchImpl(int param_features, const ModelSizes& s) : param_features
 }
 
 torch::Tensor BranchImpl::forward(const CloudTensors& in, const torch::Tensor& params) {
-  torch::Tensor h0 = l0x_(in.features);  // S x N x C0
+  torch::Tensor h0 = l0x_(in.features);                          // S x N x C0
   if (param_features_ > 0) h0 = h0 + l0p_(params).unsqueeze(1);  // B x N x C0
   h0 = torch::relu(h0);
   // W1 applied per point before grouping (linear, so the same as applying it per group member).
   const torch::Tensor g = gather_points(l1h_(h0), in.neighbour);        // B x M x K x C1
   const torch::Tensor f1 = torch::relu(g + l1x_(in.relative)).amax(2);  // B x M x C1
   const torch::Tensor f2 = torch::relu(l2_(f1));                        // B x M x C2
-  return torch::relu(l3f_(f2) + l3x_(in.center_position)).amax(1);     // B x C3
+  return torch::relu(l3f_(f2) + l3x_(in.center_position)).amax(1);      // B x C3
 }
 
 NetworkImpl::NetworkImpl(ModelVariant variant, const ModelSizes& s) : variant_(variant) {
-  object_ = register_module(
-      "object", Branch(variant == ModelVariant::kNoParams ? 0 : kParamFeatures, s));
+  object_ =
+      register_module("object", Branch(variant == ModelVariant::kNoParams ? 0 : kParamFeatures, s));
   environment_ = register_module("environment", Branch(0, s));
   h1_ = register_module("h1", linear(2 * s.global_width, s.head_width));
   h2_ = register_module("h2", linear(s.head_width, s.head_width / 2));
@@ -90,10 +104,20 @@ NetworkImpl::NetworkImpl(ModelVariant variant, const ModelSizes& s) : variant_(v
 
 torch::Tensor NetworkImpl::forward(const CloudTensors& object, const CloudTensors& environment,
                                    const torch::Tensor& params) {
+  return head(object, encode_environment(environment), params);
+}
+
+torch::Tensor NetworkImpl::encode_environment(const CloudTensors& environment) {
+  return environment_(environment, torch::Tensor());
+}
+
+torch::Tensor NetworkImpl::head(const CloudTensors& object,
+                                const torch::Tensor& environment_feature,
+                                const torch::Tensor& params) {
   const int64_t B = params.size(0);
   torch::Tensor go = variant_ == ModelVariant::kNoParams ? object_(object, torch::Tensor())
                                                          : object_(object, params);
-  torch::Tensor ge = environment_(environment, torch::Tensor());
+  torch::Tensor ge = environment_feature;
   go = go.expand({B, go.size(1)});
   ge = ge.expand({B, ge.size(1)});
   const torch::Tensor h = torch::relu(h2_(torch::relu(h1_(torch::cat({go, ge}, 1)))));
@@ -115,6 +139,7 @@ torch::Tensor axis_angle_to_matrix(const torch::Tensor& w) {
 }
 
 PreconditionModel::Impl::Impl(const ModelInfo& model_info) : info(model_info) {
+  keep_freed_memory();
   if (info.param_mean.size() != kParamFeatures) info.param_mean.assign(kParamFeatures, 0.0f);
   if (info.param_std.size() != kParamFeatures) info.param_std.assign(kParamFeatures, 1.0f);
   net = Network(info.variant, info.sizes);
@@ -122,8 +147,8 @@ PreconditionModel::Impl::Impl(const ModelInfo& model_info) : info(model_info) {
   param_std = torch::from_blob(info.param_std.data(), {1, kParamFeatures}).clone();
 }
 
-torch::Tensor PreconditionModel::Impl::param_tensor(const Pose& object_pose,
-                                                    const std::vector<HfvcParameter>& params) const {
+torch::Tensor PreconditionModel::Impl::param_tensor(
+    const Pose& object_pose, const std::vector<HfvcParameter>& params) const {
   torch::Tensor t = torch::empty({static_cast<int64_t>(params.size()), kParamFeatures});
   float* out = t.data_ptr<float>();
   for (size_t i = 0; i < params.size(); ++i) {
@@ -137,7 +162,14 @@ torch::Tensor PreconditionModel::Impl::raw(const StateCloud& state,
                                            const std::vector<HfvcParameter>& params) const {
   const EncodedState e = encode_state(state, info.sizes, kScoreSeed);
   const CloudTensors obj = stack_clouds({&e.object}), env = stack_clouds({&e.environment});
-  return net->forward(obj, env, param_tensor(state.object_pose, params));
+  const torch::Tensor ge = net->encode_environment(env);  // once per state
+  const torch::Tensor all = param_tensor(state.object_pose, params);
+  // Chunks of parameters keep the per-point tensors small (cache-sized, no page faults).
+  std::vector<torch::Tensor> out;
+  for (int64_t begin = 0; begin < all.size(0); begin += kScoreChunk)
+    out.push_back(
+        net->head(obj, ge, all.slice(0, begin, std::min(all.size(0), begin + kScoreChunk))));
+  return out.size() == 1 ? out[0] : torch::cat(out, 0);
 }
 
 std::string PreconditionModel::Impl::weights() const {
@@ -162,15 +194,16 @@ ModelResult PreconditionModel::Impl::load_weights(const std::string& bytes,
   size_t i = 0;
   for (const auto& p : net->named_parameters()) {
     if (i >= shapes.size() || p.value().sizes().vec() != shapes[i])
-      return {ModelStatus::kIncompatible,
-              path + ": weights do not match the header's variant and sizes (tensor " + p.key() +
-                  ")"};
+      return {
+          ModelStatus::kIncompatible,
+          path + ": weights do not match the header's variant and sizes (tensor " + p.key() + ")"};
     if (!torch::isfinite(p.value()).all().item<bool>())
       return {ModelStatus::kIncompatible, path + ": weight " + p.key() + " is not finite"};
     ++i;
   }
   if (i != shapes.size())
-    return {ModelStatus::kIncompatible, path + ": weights have fewer tensors than the header's sizes"};
+    return {ModelStatus::kIncompatible,
+            path + ": weights have fewer tensors than the header's sizes"};
   net->eval();
   return {};
 }
@@ -218,7 +251,8 @@ ScoreResult PreconditionModel::score(const StateCloud& state,
   for (const HfvcParameter& p : params)
     if (!p.subgoal.matrix().allFinite() || !p.contact_point.allFinite() ||
         !(p.contact_normal.norm() > 0))
-      return {ModelStatus::kBadInput, "score: a parameter is not finite or has a zero normal", {}, {}};
+      return {
+          ModelStatus::kBadInput, "score: a parameter is not finite or has a zero normal", {}, {}};
   const ModelInfo& info = impl_->info;
   torch::InferenceMode guard;
   const torch::Tensor out = impl_->raw(state, params);

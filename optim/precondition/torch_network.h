@@ -44,6 +44,11 @@ class NetworkImpl : public torch::nn::Module {
   // Object and environment tensors have S = 1 or S = B states; params is B x 15, normalised.
   torch::Tensor forward(const CloudTensors& object, const CloudTensors& environment,
                         const torch::Tensor& params);
+  // The same in two steps, for scoring: the environment's global feature (1 x global_width,
+  // once per state), then object branch and head for a chunk of parameters.
+  torch::Tensor encode_environment(const CloudTensors& environment);
+  torch::Tensor head(const CloudTensors& object, const torch::Tensor& environment_feature,
+                     const torch::Tensor& params);
   int outputs() const { return variant_ == ModelVariant::kDyn ? 7 : 1; }
   ModelVariant variant() const { return variant_; }
 
@@ -59,16 +64,17 @@ torch::Tensor axis_angle_to_matrix(const torch::Tensor& w);
 
 struct PreconditionModel::Impl {
   ModelInfo info;
-  mutable Network net{nullptr};  // forward() is not const in torch
+  mutable Network net{nullptr};         // forward() is not const in torch
   torch::Tensor param_mean, param_std;  // 1 x 15
 
   Impl(const ModelInfo& model_info);  // a freshly initialised network of info's variant/sizes
   // Normalised parameter features, B x 15.
-  torch::Tensor param_tensor(const Pose& object_pose, const std::vector<HfvcParameter>& params) const;
+  torch::Tensor param_tensor(const Pose& object_pose,
+                             const std::vector<HfvcParameter>& params) const;
   // The network's outputs (B x outputs(), uncalibrated) for all parameters of one state, as
   // score() computes them: the state subsampled with the fixed scoring seed.
   torch::Tensor raw(const StateCloud& state, const std::vector<HfvcParameter>& params) const;
-  std::string weights() const;                        // torch::save of the network
+  std::string weights() const;  // torch::save of the network
   ModelResult load_weights(const std::string& bytes, const std::string& path);
 };
 

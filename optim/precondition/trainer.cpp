@@ -41,7 +41,8 @@ void parameter_normalisation(const TrainingSet& set, ModelInfo* info) {
   for (int k = 0; k < kParamFeatures; ++k) {
     const double m = sum[k] / n;
     info->param_mean[k] = static_cast<float>(m);
-    info->param_std[k] = static_cast<float>(std::max(1e-3, std::sqrt(std::max(0.0, sq[k] / n - m * m))));
+    info->param_std[k] =
+        static_cast<float>(std::max(1e-3, std::sqrt(std::max(0.0, sq[k] / n - m * m))));
   }
 }
 
@@ -51,8 +52,8 @@ struct Batch {
   torch::Tensor params, labels, y, z;  // y, z: B x N x 3 (dyn)
 };
 
-Batch make_batch(const TrainingSet& set, const std::vector<size_t>& idx, const PreconditionModel::Impl& impl,
-                 bool dyn, std::mt19937_64& rng) {
+Batch make_batch(const TrainingSet& set, const std::vector<size_t>& idx,
+                 const PreconditionModel::Impl& impl, bool dyn, std::mt19937_64& rng) {
   std::vector<EncodedState> states;
   states.reserve(idx.size());
   for (size_t i : idx)
@@ -86,7 +87,7 @@ Batch make_batch(const TrainingSet& set, const std::vector<size_t>& idx, const P
 // Mean ADD (in position units) of the predicted reached poses, per example: B.
 torch::Tensor dyn_add(const torch::Tensor& out, const torch::Tensor& y, const torch::Tensor& z) {
   const torch::Tensor t = out.slice(1, 1, 4), w = out.slice(1, 4, 7);
-  const torch::Tensor R = axis_angle_to_matrix(w);                         // B x 3 x 3
+  const torch::Tensor R = axis_angle_to_matrix(w);                                  // B x 3 x 3
   const torch::Tensor pred = torch::matmul(y, R.transpose(1, 2)) + t.unsqueeze(1);  // B x N x 3
   return (pred - z).norm(2, 2).mean(1);
 }
@@ -123,9 +124,8 @@ Totals validate(const PreconditionModel::Impl& impl, const TrainingSet& set, dou
       (*logits)[idx[k]] = out[k][0].item<float>();
     }
     const torch::Tensor logit = out.select(1, 0);
-    t.loss += torch::binary_cross_entropy_with_logits(logit, labels, {},
-                                                      torch::full({1}, pos_weight),
-                                                      at::Reduction::Sum)
+    t.loss += torch::binary_cross_entropy_with_logits(
+                  logit, labels, {}, torch::full({1}, pos_weight), at::Reduction::Sum)
                   .item<double>();
     t.correct += ((logit > 0).to(torch::kFloat) == labels).sum().item<double>();
     t.n += idx.size();
@@ -210,8 +210,9 @@ TrainResult train_model(const TrainingSet& train, const TrainingSet& validation,
   parameter_normalisation(train, &info);
   auto impl = std::make_unique<PreconditionModel::Impl>(info);
   PreconditionModel best(std::make_unique<PreconditionModel::Impl>(info));
-  torch::optim::Adam adam(impl->net->parameters(),
-                          torch::optim::AdamOptions(opt.learning_rate).weight_decay(opt.weight_decay));
+  torch::optim::Adam adam(
+      impl->net->parameters(),
+      torch::optim::AdamOptions(opt.learning_rate).weight_decay(opt.weight_decay));
 
   const double pos = static_cast<double>(train.positives());
   const double neg = static_cast<double>(train.examples.size()) - pos;

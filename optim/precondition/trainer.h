@@ -20,7 +20,9 @@ struct TrainOptions {
   double weight_decay = 0.0;
   double dyn_weight = 1.0;  // weight of the ADD loss (in units of 0.1 m) against the BCE
   uint64_t seed = 0;
-  int threads = 2;
+  // 1: measured under the shared load here, 2 threads trained 4.6x slower (OpenMP spinning
+  // against other processes); see docs/learning.md.
+  int threads = 1;
   std::string trained_on;  // written into the model's header, with the best epoch appended
   // Called after every epoch with the model of the best epoch so far (e.g. to save it).
   std::function<void(const struct EpochReport&, const PreconditionModel& best)> on_epoch;

@@ -31,8 +31,10 @@ void append_dataset(const Dataset& data, const std::string& source, const LoadOp
     std::vector<size_t> obj, env;
     for (size_t i = 0; i < rec.points.size(); ++i) {
       const auto label = static_cast<SegmentLabel>(rec.segment[i]);
-      if (label == SegmentLabel::kObject) obj.push_back(i);
-      else if (label != SegmentLabel::kNone && label != SegmentLabel::kRobot) env.push_back(i);
+      if (label == SegmentLabel::kObject)
+        obj.push_back(i);
+      else if (label != SegmentLabel::kNone && label != SegmentLabel::kRobot)
+        env.push_back(i);
     }
     // The planner scores only states that perception could fit: train on the same.
     if (rec.perception_status != "ok" || obj.empty() || env.empty()) {
@@ -73,7 +75,8 @@ void append_dataset(const Dataset& data, const std::string& source, const LoadOp
   }
 }
 
-LoadSummary load_training_dir(const std::string& dir, TrainingSet* out, const LoadOptions& options) {
+LoadSummary load_training_dir(const std::string& dir, TrainingSet* out,
+                              const LoadOptions& options) {
   LoadSummary summary;
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) {

@@ -18,13 +18,15 @@ std::string read_all(const std::string& path) {
 }
 
 void write_all(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(path, std::ios::binary)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
 // Rewrites the checksum so that only the change under test is wrong.
 std::string reseal(std::string bytes) {
   const uint64_t h = fnv1a64(bytes.data(), bytes.size() - 8);
-  for (int i = 0; i < 8; ++i) bytes[bytes.size() - 8 + i] = static_cast<char>((h >> (8 * i)) & 0xff);
+  for (int i = 0; i < 8; ++i)
+    bytes[bytes.size() - 8 + i] = static_cast<char>((h >> (8 * i)) & 0xff);
   return bytes;
 }
 
@@ -70,7 +72,8 @@ TEST_F(ModelFileTest, MissingFile) {
 
 TEST_F(ModelFileTest, TruncatedAnywhere) {
   const std::string bytes = read_all(good_);
-  for (size_t keep : {size_t{0}, size_t{5}, size_t{20}, size_t{40}, bytes.size() / 2, bytes.size() - 1}) {
+  for (size_t keep :
+       {size_t{0}, size_t{5}, size_t{20}, size_t{40}, bytes.size() / 2, bytes.size() - 1}) {
     const ModelResult r = load_bytes(bytes.substr(0, keep));
     EXPECT_TRUE(r.status == ModelStatus::kTruncated || r.status == ModelStatus::kBadMagic)
         << keep << ": " << to_string(r.status) << " " << r.message;

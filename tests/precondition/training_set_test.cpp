@@ -1,0 +1,118 @@
+// Training examples from dataset files (through the dataset reader) and the scale split.
+#include "optim/precondition/training_set.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "optim/precondition/dataset.h"
+
+namespace shelfplan::precondition {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Scene 0: perceived fine (object, floor, back, robot and unlabelled points); scene 1:
+// perception failed. Executions: two HFVC on scene 0, one pick-place on 0, one HFVC on 1.
+Dataset two_scenes() {
+  Dataset d;
+  d.info.scenes_total = 2;
+  d.info.scene_end = 2;
+  for (int i = 0; i < 2; ++i) {
+    SceneRecord s;
+    s.scene_index = i;
+    s.object = "gelatin_box";
+    s.object_scale = Eigen::Vector3d(0.61, 1.0, 1.0);
+    s.near_wall = i == 0;
+    s.perception_status = i ? "fit_failed" : "ok";
+    s.perceived_pose = make_pose(Eigen::Vector3d(0.1, 0, 0.03));
+    const SegmentLabel labels[] = {SegmentLabel::kObject, SegmentLabel::kFloor, SegmentLabel::kBack,
+                                   SegmentLabel::kRobot, SegmentLabel::kNone};
+    for (int k = 0; k < 500; ++k) {
+      s.points.emplace_back(0.001f * k, 0, 0);
+      s.segment.push_back(static_cast<uint8_t>(labels[k % 5]));
+      s.truth_segment.push_back(s.segment.back());
+      s.camera.push_back(0);
+    }
+    s.cameras = {{"front", Pose::Identity(), 4, 4, 1, 1, 2, 2}};
+    d.scenes.push_back(s);
+  }
+  const auto exec = [](uint32_t scene, const char* skill, bool label) {
+    ExecutionRecord e;
+    e.scene = scene;
+    e.skill = skill;
+    e.type = std::string(skill) == "hfvc" ? "front_push" : "pick_place";
+    e.contact_point = Eigen::Vector3d(-0.014, 0, 0);
+    e.contact_normal = Eigen::Vector3d(-1, 0, 0);
+    e.subgoal = make_pose(Eigen::Vector3d(0.15, 0, 0.03));
+    e.reached_pose = make_pose(Eigen::Vector3d(0.14, 0, 0.03));
+    e.label = label;
+    e.status = "completed";
+    return e;
+  };
+  d.executions = {exec(0, "hfvc", true), exec(0, "hfvc", false), exec(0, "pick_place", true),
+                  exec(1, "hfvc", true)};
+  return d;
+}
+
+TEST(TrainingSet, LoadsHfvcExamplesOfPerceivedScenesThroughTheReader) {
+  const fs::path dir = fs::temp_directory_path() / ("shelfplan_ts_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  ASSERT_TRUE(write_dataset((dir / "shard-00000-of-00001.h5").string(), two_scenes()).ok);
+  TrainingSet set;
+  const LoadSummary s = load_training_dir(dir.string(), &set);
+  ASSERT_TRUE(s.ok) << s.message;
+  EXPECT_EQ(s.files, 1u);
+  EXPECT_EQ(s.scenes, 2u);
+  EXPECT_EQ(s.skipped_scenes, 1u);  // perception failed: the planner could not score it either
+  EXPECT_EQ(s.executions, 4u);
+  ASSERT_EQ(set.examples.size(), 2u);  // pick-place and the failed scene's execution left out
+  ASSERT_EQ(set.scenes.size(), 1u);
+  const TrainingScene& scene = set.scenes[0];
+  EXPECT_EQ(scene.state.object_points.size(), 100u);
+  EXPECT_EQ(scene.state.environment_points.size(), 200u);  // floor + back, no robot, no none
+  for (SegmentLabel l : scene.state.environment_segments)
+    EXPECT_TRUE(l == SegmentLabel::kFloor || l == SegmentLabel::kBack);
+  EXPECT_TRUE(scene.near_wall);
+  EXPECT_TRUE(set.examples[0].label);
+  EXPECT_FALSE(set.examples[1].label);
+  EXPECT_EQ(set.examples[0].type, "front_push");
+  EXPECT_NEAR(set.examples[0].reached.translation().x(), 0.14, 1e-12);
+  fs::remove_all(dir);
+}
+
+TEST(TrainingSet, MissingOrEmptyDirectoryIsAnError) {
+  TrainingSet set;
+  EXPECT_FALSE(load_training_dir("/nonexistent/shelfplan", &set).ok);
+  const fs::path dir =
+      fs::temp_directory_path() / ("shelfplan_ts_empty_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const LoadSummary s = load_training_dir(dir.string(), &set);
+  EXPECT_FALSE(s.ok);
+  EXPECT_NE(s.message.find(dir.string()), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(TrainingSet, ScaleSplitHoldsOutTheExtremeScales) {
+  TrainingSet all;
+  for (int s = 0; s < 20; ++s) {
+    TrainingScene scene;
+    scene.scale = Eigen::Vector3d(0.95, 0.6 + 0.7 * s / 19.0, 1.0);  // s = 0 and 19 are extreme
+    all.scenes.push_back(scene);
+    for (int k = 0; k < 5; ++k)
+      all.examples.push_back({static_cast<uint32_t>(s), {}, k % 2 == 0, {}, ""});
+  }
+  TrainingSet train, held;
+  split_by_scale(all, 0.1, &train, &held);
+  EXPECT_EQ(held.examples.size(), 10u);  // 10 % of 100
+  EXPECT_EQ(train.examples.size(), 90u);
+  ASSERT_EQ(held.scenes.size(), 2u);
+  for (const TrainingScene& s : held.scenes)
+    EXPECT_TRUE(std::abs(s.scale.y() - 0.6) < 1e-9 || std::abs(s.scale.y() - 1.3) < 1e-9);
+  for (const TrainingExample& e : held.examples) EXPECT_LT(e.scene, held.scenes.size());
+}
+
+}  // namespace
+}  // namespace shelfplan::precondition
