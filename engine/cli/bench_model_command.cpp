@@ -9,6 +9,7 @@
 #include "engine/cli/command.h"
 #include "engine/cli/model_options.h"
 #include "engine/cli/output.h"
+#include "geometry/cpu_clock.h"
 #include "geometry/input_error.h"
 #include "optim/precondition/precondition_model.h"
 #include "optim/precondition/trainer.h"
@@ -122,26 +123,34 @@ class BenchModelCommand : public Command {
     std::printf("model %s (%s), %d thread(s), %d calls per row, %zu state(s) (%s)\n",
                 model_.c_str(), to_string(model.info().variant), threads_, repeat_, states.size(),
                 data_.empty() ? "procedural" : data_.c_str());
-    std::printf("%10s %14s %14s %16s\n", "batch", "median ms", "min ms", "median scores/s");
+    // Wall time depends on what else runs on the machine; CPU time of this process does not.
+    std::printf("%8s %12s %12s %16s %12s %18s\n", "batch", "median ms", "min ms", "median scores/s",
+                "median CPU ms", "scores per CPU-s");
     for (int batch : batches_) {
-      std::vector<double> ms;
+      std::vector<double> ms, cpu_ms;
       for (int k = 0; k < repeat_ + 1; ++k) {
         const StateCloud& s = states[k % states.size()];
         const auto params = random_params(s.object_pose, batch, rng);
         const auto t0 = Clock::now();
+        const double c0 = process_cpu_seconds();
         const ScoreResult r = model.score(s, params);
+        const double dc = 1000 * (process_cpu_seconds() - c0);
         const double dt = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
         if (!r.ok()) throw InputError(model_, 0, 0, "--model", r.message);
-        if (k > 0) ms.push_back(dt);  // the first call warms caches and allocators
+        if (k > 0) ms.push_back(dt), cpu_ms.push_back(dc);  // the first call warms up
         progress.step(k + 1, repeat_ + 1, "batch " + std::to_string(batch));
       }
       progress.done();
       const double med = median(ms), lo = *std::min_element(ms.begin(), ms.end());
-      std::printf("%10d %14.3f %14.3f %16.0f\n", batch, med, lo, batch / (med / 1000));
+      const double cpu = median(cpu_ms);
+      std::printf("%8d %12.3f %12.3f %16.0f %12.3f %18.0f\n", batch, med, lo, batch / (med / 1000),
+                  cpu, batch / (cpu / 1000));
       rows.push_back({{"batch", batch},
                       {"median_ms", med},
                       {"min_ms", lo},
-                      {"median_scores_per_s", batch / (med / 1000)}});
+                      {"median_scores_per_s", batch / (med / 1000)},
+                      {"median_cpu_ms", cpu},
+                      {"scores_per_cpu_s", batch / (cpu / 1000)}});
     }
     if (!common.json_path.empty())
       write_json_file(common.json_path, {{"training", training},
