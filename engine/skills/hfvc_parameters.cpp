@@ -40,13 +40,21 @@ void add_hfvc_parameters(const SkillContext& ctx, const ParameterOptions& o,
     int index;
     Eigen::Vector3d point, normal;
     Eigen::VectorXd q;
+    std::vector<Pose> contact_tcp;  // free hand poses moved onto the contact point
   };
   std::vector<Contact> contacts;
   set->contact_candidates += static_cast<int>(data.grid.size());
   const Pose& T = ctx.object_pose;
   for (size_t i = 0; i < data.grid.size(); ++i) {
-    Contact c{static_cast<int>(i), T * data.grid[i].point, T.linear() * data.grid[i].normal, {}};
-    const ReachStatus r = reach.precontact(c.point, c.normal, &c.q);
+    Contact c{
+        static_cast<int>(i), T * data.grid[i].point, T.linear() * data.grid[i].normal, {}, {}};
+    std::vector<Pose> free;
+    const ReachStatus r =
+        reach.precontact(c.point, c.normal, &c.q, o.reach.max_carried_poses > 0 ? &free : nullptr);
+    for (Pose& P : free) {
+      P.translation() -= o.reach.precontact_offset * c.normal;
+      c.contact_tcp.push_back(P);
+    }
     CheckedContact checked{c.index, c.point, c.normal, r == ReachStatus::kOk,
                            r == ReachStatus::kCollides ? FilterReason::kPrecontactCollides
                                                        : FilterReason::kPrecontactUnreachable};
@@ -58,7 +66,18 @@ void add_hfvc_parameters(const SkillContext& ctx, const ParameterOptions& o,
 
   for (const int s : kept) {
     SubgoalPose& sg = set->subgoals[static_cast<size_t>(s)];
+    // The hand contact sticks: the hand moves rigidly with the object to the subgoal.
+    const Pose carry = sg.pose * T.inverse();
     for (const Contact& c : contacts) {
+      if (!c.contact_tcp.empty()) {
+        bool clear = false;
+        for (const Pose& P : c.contact_tcp)
+          if ((clear = reach.hand_clear_of_shelf(carry * P))) break;
+        if (!clear) {
+          ++set->filtered[FilterReason::kCarriedHandCollides];
+          continue;
+        }
+      }
       const SurfacePoint& sp = data.grid[static_cast<size_t>(c.index)];
       SkillParameter p;
       p.kind = SkillKind::kHfvc;

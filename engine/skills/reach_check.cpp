@@ -180,27 +180,43 @@ ReachStatus ReachChecker::solve(const Pose& tcp, double per_finger, int mode, do
 }
 
 ReachStatus ReachChecker::precontact(const Eigen::Vector3d& point, const Eigen::Vector3d& normal,
-                                     Eigen::VectorXd* q) {
+                                     Eigen::VectorXd* q, std::vector<Pose>* free_poses) {
   const std::vector<Pose> poses =
       precontact_hand_poses(point, normal, reach_.precontact_offset, reach_.max_approach_tilt);
   bool any_free = false, any_rejected = false;
   int tried = 0;
+  bool solved = false;
+  // The solved pose first, then free poses IK has not ruled out (for the carried-hand check).
+  std::vector<Pose> free;
+  const size_t keep = free_poses ? static_cast<size_t>(std::max(0, reach_.max_carried_poses)) : 0;
   // Poses come in fours (rolls 0, 90, 180, 270 deg of one hand axis). Rolls 180 deg apart differ
   // only in joint 7, so when the arm collided at roll r it collides at r + 180 too: skip it.
   std::vector<ReachStatus> status(poses.size(), ReachStatus::kUnreachable);
-  for (size_t i = 0; i < poses.size() && tried < reach_.max_ik_poses; ++i) {
+  for (size_t i = 0; i < poses.size(); ++i) {
+    if (solved && free.size() >= keep) break;
     const Pose& T = poses[i];
     if (!hand_free(T, closed_, true, true) || !entry_free(T, closed_, true)) {
       status[i] = ReachStatus::kCollides;
       continue;
     }
     any_free = true;
-    if (i % 4 >= 2 && status[i - 2] == ReachStatus::kCollides) continue;
-    ++tried;
-    status[i] = solve(T, 0.0, 0, 0, q);
-    if (status[i] == ReachStatus::kOk) return ReachStatus::kOk;
-    any_rejected = any_rejected || status[i] == ReachStatus::kCollides;
+    const bool skip = i % 4 >= 2 && status[i - 2] == ReachStatus::kCollides;
+    if (!solved && !skip && tried < reach_.max_ik_poses) {
+      ++tried;
+      status[i] = solve(T, 0.0, 0, 0, q);
+      if (status[i] == ReachStatus::kOk) {
+        solved = true;
+        free.insert(free.begin(), T);
+        continue;
+      }
+      any_rejected = any_rejected || status[i] == ReachStatus::kCollides;
+    } else if (!skip && free.size() < keep) {
+      free.push_back(T);
+    }
   }
+  if (free.size() > keep) free.resize(keep);
+  if (free_poses) *free_poses = free;
+  if (solved) return ReachStatus::kOk;
   if (!any_free || any_rejected) return ReachStatus::kCollides;
   return ReachStatus::kUnreachable;
 }

@@ -44,8 +44,12 @@ class ReachChecker {
   // `precontact_offset` off the point, fingers closed. kCollides: every candidate's hand hits
   // the shelf or the object there or on the way in; kUnreachable: no IK solution with the arm
   // clear. `q` receives the solution.
+  // `free_poses` (optional) receives the pre-contact TCP poses whose hand was collision-free,
+  // the IK-solved one first, at most ReachOptions::max_carried_poses.
   ReachStatus precontact(const Eigen::Vector3d& point, const Eigen::Vector3d& normal,
-                         Eigen::VectorXd* q);
+                         Eigen::VectorXd* q, std::vector<Pose>* free_poses = nullptr);
+  // Whether the closed hand at `tcp` is clear of the shelf (penetration, no margin).
+  bool hand_clear_of_shelf(const Pose& tcp) const { return hand_free(tcp, closed_, false, true); }
   // A grasp of the object at the context's pose: hand at `grasp_tcp` with the fingers open,
   // coming from `pregrasp_tcp`; the fingers straddle the object (checked with `finger_margin`).
   ReachStatus grasp(const Pose& pregrasp_tcp, const Pose& grasp_tcp, double finger_margin,

@@ -57,6 +57,8 @@ const char* to_string(FilterReason r) {
       return "precontact_collides";
     case FilterReason::kPrecontactUnreachable:
       return "precontact_unreachable";
+    case FilterReason::kCarriedHandCollides:
+      return "carried_hand_collides";
     case FilterReason::kGraspFromBelowOrBehind:
       return "grasp_from_below_or_behind";
     case FilterReason::kGraspCollides:
@@ -82,6 +84,8 @@ const char* unit_of(FilterReason r) {
     case FilterReason::kPrecontactCollides:
     case FilterReason::kPrecontactUnreachable:
       return "contact";
+    case FilterReason::kCarriedHandCollides:
+      return "parameter";
     case FilterReason::kGraspFromBelowOrBehind:
     case FilterReason::kGraspCollides:
     case FilterReason::kGraspUnreachable:

@@ -76,13 +76,16 @@ struct SubgoalPose {
 
 // Why candidates were dropped. Subgoal reasons count subgoals, contact reasons count contact
 // points (each removes one parameter per kept subgoal), grasp reasons count grasps at the
-// pick, placement reasons count placements (docs/skills.md).
+// pick, placement reasons count placements, kCarriedHandCollides counts (subgoal, contact)
+// pairs (docs/skills.md).
 enum class FilterReason {
   kSubgoalIntersectsShelf,     // subgoal: deeper than wall_snap inside the floor or a wall
   kSubgoalOffFloor,            // subgoal: partly beyond a floor edge without a wall
   kSubgoalSymmetricDuplicate,  // subgoal: a planar rotation of an upright cylinder (no change)
   kPrecontactCollides,         // contact: every pre-contact hand pose hits the shelf/object
   kPrecontactUnreachable,      // contact: free hand poses exist, none reachable by the arm
+  kCarriedHandCollides,        // parameter: the hand, carried with the object to the subgoal,
+                               // would end inside the shelf (every free hand pose)
   kGraspFromBelowOrBehind,     // grasp: the hand would come from below or through the back
   kGraspCollides,              // grasp: the hand at the pre-grasp or grasp hits shelf/object
   kGraspUnreachable,           // grasp: no collision-free arm configuration at the grasp
@@ -90,7 +93,7 @@ enum class FilterReason {
   kPlacementOffFloor,          // placement: beyond a floor edge without a wall
   kPlacementNoGrasp,           // placement: no picked grasp is collision-free and reachable there
 };
-constexpr int kFilterReasonCount = 11;
+constexpr int kFilterReasonCount = 12;
 const char* to_string(FilterReason reason);  // "subgoal_intersects_shelf", ...
 const char* unit_of(FilterReason reason);    // "subgoal", "contact", "grasp", "placement"
 
@@ -108,6 +111,9 @@ struct ReachOptions {
   // almost always; unreachable ones cost every seed).
   int ik_seeds = 3;
   int max_ik_poses = 10;  // hand poses (axis tilts x rolls) tried by IK per contact
+  // The hand carried with the object to the subgoal must stay out of the shelf for at least one
+  // of this many collision-free pre-contact hand poses (the IK-solved one first); 0 = no check.
+  int max_carried_poses = 8;
   // Before IK, poses that put joint 7 farther from joint 2 than the sum of the link offsets
   // between them (computed from the model) are unreachable without asking IK.
 };

@@ -65,7 +65,8 @@ void expect_subgoals_free(const SkillContext& c, const ParameterSet& s) {
 }
 
 void expect_counts_consistent(const ParameterSet& s) {
-  EXPECT_EQ(s.count(SkillKind::kHfvc), s.hfvc_subgoals_kept * s.contacts_kept);
+  EXPECT_EQ(s.count(SkillKind::kHfvc), s.hfvc_subgoals_kept * s.contacts_kept -
+                                          filtered(s, FilterReason::kCarriedHandCollides));
   EXPECT_EQ(s.hfvc_subgoal_candidates, s.hfvc_subgoals_kept + filtered_unit(s, "subgoal"));
   EXPECT_EQ(s.contact_candidates, s.contacts_kept + filtered_unit(s, "contact"));
   EXPECT_EQ(s.grasp_candidates, s.grasps_kept + filtered_unit(s, "grasp"));
@@ -301,6 +302,31 @@ TEST(SkillParameterTypes, HandBuiltCases) {
     }
   }
   EXPECT_GE(checked, 2);
+}
+
+// Toppling a box towards the opening while pushing its front face would carry the hand under
+// the object, into the floor: such pairs are dropped, while the same contact's slides stay.
+TEST(SkillParameters, CarriedHandMustStayOutOfTheShelf) {
+  const Primitive box = Primitive::cuboid(0.04, 0.09, 0.14);
+  const SkillContext c = context(box, yawed(0.0, 0.05, 0.07));
+  ParameterOptions o;
+  o.skills = SkillSelection::kHfvc;
+  const ParameterSet s = generate_parameters(c, o);
+  const std::vector<SurfacePoint> grid = contact_grid(box);
+  int front_slides = 0;
+  for (const SkillParameter& p : s.parameters) {
+    const std::string& face = grid[static_cast<size_t>(p.contact_index)].face;
+    const std::string& sg = s.subgoals[static_cast<size_t>(p.subgoal_index)].label;
+    EXPECT_FALSE(face == "x-" && sg == "topple-x") << p.label;
+    front_slides += face == "x-" && (sg == "+y" || sg == "-y");
+  }
+  EXPECT_GT(front_slides, 0);
+  EXPECT_GT(filtered(s, FilterReason::kCarriedHandCollides), 0);
+  o.reach.max_carried_poses = 0;  // off: every pair of kept subgoal and contact
+  const ParameterSet all = generate_parameters(c, o);
+  EXPECT_EQ(all.count(SkillKind::kHfvc), all.hfvc_subgoals_kept * all.contacts_kept);
+  EXPECT_EQ(all.count(SkillKind::kHfvc),
+            s.count(SkillKind::kHfvc) + filtered(s, FilterReason::kCarriedHandCollides));
 }
 
 TEST(SkillParameters, Deterministic) {
