@@ -1,5 +1,7 @@
 #include "engine/task_problem.h"
 
+#include <cstdio>
+
 #include <cmath>
 
 #include "geometry/scene_yaml.h"
@@ -41,6 +43,25 @@ void check_fits(const YamlMap& root, const TaskProblem& t) {
   }
 }
 
+// The object-shelf friction is one coefficient (the one Bullet and the HFVC synthesis use):
+// shelf.friction, or object.friction when only the object gives one; both given must agree.
+void resolve_friction(const YamlMap& root, TaskProblem* t) {
+  const YamlMap shelf = root.map("shelf"), object = root.map("object");
+  const bool on_shelf = shelf.has("friction"), on_object = object.has("friction");
+  if (on_shelf && on_object && t->shelf.friction != t->object.friction) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "%g differs from shelf.friction %g: the object-shelf friction is one "
+                  "coefficient, give it once (shelf.friction)",
+                  t->object.friction, t->shelf.friction);
+    object.fail("friction", buf);
+  }
+  if (on_object && !on_shelf)
+    t->shelf.friction = t->object.friction;
+  else
+    t->object.friction = t->shelf.friction;
+}
+
 TaskProblem from_document(const YamlDocument& doc, const TaskLoadOptions& options) {
   const YamlMap root(doc.root, doc.file, "");
   TaskProblem t;
@@ -48,6 +69,7 @@ TaskProblem from_document(const YamlDocument& doc, const TaskLoadOptions& option
   t.name = root.string_or("name", doc.file);
   t.shelf = read_shelf(root.map("shelf"));
   t.object = read_object(root.map("object"));
+  resolve_friction(root, &t);
   t.start_placement = read_placement(root.map("start"), t.object.primitive);
   t.goal_placement = read_placement(root.map("goal"), t.object.primitive);
   t.start = placement_pose(t.object.primitive, t.start_placement);

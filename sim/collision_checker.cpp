@@ -37,7 +37,15 @@ struct ClosestCallback : btCollisionWorld::ContactResultCallback {
 struct CollisionChecker::Impl {
   const RobotModel* model = nullptr;
   Pose base;
-  btDefaultCollisionConfiguration config;
+  // Bullet's default pools (4096 manifolds and algorithms) cost ~7 MB of memset per checker,
+  // which made building one take longer than planning with it; a static check needs few.
+  static btDefaultCollisionConstructionInfo small_pools() {
+    btDefaultCollisionConstructionInfo info;
+    info.m_defaultMaxPersistentManifoldPoolSize = 64;
+    info.m_defaultMaxCollisionAlgorithmPoolSize = 64;
+    return info;
+  }
+  btDefaultCollisionConfiguration config{small_pools()};
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
   btCollisionWorld world{&dispatcher, &broadphase, &config};
@@ -50,6 +58,37 @@ struct CollisionChecker::Impl {
     std::unique_ptr<btCollisionObject> obj;
   };
   std::vector<LinkObject> links;
+  int tcp = -1;
+  std::vector<size_t> gripper;  // indices into links: hand and fingers
+
+  // Closest pair of one link object against the environment (object optional).
+  void test(LinkObject& l, const Pose& T, double margin, bool include_object,
+            CollisionReport* report) {
+    l.obj->setWorldTransform(to_bt(T));
+    ClosestCallback cb;
+    cb.m_closestDistanceThreshold = margin;
+    cb.m_collisionFilterGroup = kRobotGroup;
+    cb.m_collisionFilterMask = kEnvGroup;
+    world.contactTest(l.obj.get(), cb);
+    if (cb.other == nullptr) return;
+    if (!include_object && cb.other == object) {
+      // The object is the closest thing but is ignored: look at the shelf alone.
+      ClosestCallback shelf_only;
+      shelf_only.m_closestDistanceThreshold = margin;
+      for (auto& e : env) {
+        if (e.get() == object) continue;
+        world.contactPairTest(l.obj.get(), e.get(), shelf_only);
+      }
+      cb = shelf_only;
+      if (cb.other == nullptr) return;
+    }
+    if (cb.min_distance < margin && cb.min_distance < report->distance) {
+      report->collides = true;
+      report->distance = cb.min_distance;
+      report->robot_link = model->link(l.link).name;
+      report->other = cb.other == object ? "object" : "shelf";
+    }
+  }
 
   btCollisionShape* own(btCollisionShape* s) {
     s->setMargin(0.0);
@@ -114,6 +153,7 @@ CollisionChecker::CollisionChecker(const RobotModel& model, const Pose& robot_ba
   }
   const int left = model.link_index(panda::kLeftFingerLink);
   const int right = model.link_index(panda::kRightFingerLink);
+  const int hand = model.link_index(panda::kHandLink);
   for (int i = 0; i < model.num_links(); ++i) {
     const RobotLink& l = model.link(i);
     if (l.collisions.empty()) continue;
@@ -125,7 +165,9 @@ CollisionChecker::CollisionChecker(const RobotModel& model, const Pose& robot_ba
     o->setCollisionShape(compound);
     m.world.addCollisionObject(o.get(), kRobotGroup, kEnvGroup);
     m.links.push_back({i, i == left || i == right, std::move(o)});
+    if (i == left || i == right || i == hand) m.gripper.push_back(m.links.size() - 1);
   }
+  m.tcp = model.link_index(panda::kTcpLink);
 }
 
 CollisionChecker::~CollisionChecker() = default;
@@ -142,30 +184,26 @@ CollisionReport CollisionChecker::check(const Eigen::VectorXd& q, double margin,
   report.distance = 1e9;
   for (auto& l : m.links) {
     if (l.finger && !include_fingers) continue;
-    l.obj->setWorldTransform(to_bt(T[static_cast<size_t>(l.link)]));
-    ClosestCallback cb;
-    cb.m_closestDistanceThreshold = margin;
-    cb.m_collisionFilterGroup = kRobotGroup;
-    cb.m_collisionFilterMask = kEnvGroup;
-    m.world.contactTest(l.obj.get(), cb);
-    if (cb.other == nullptr) continue;
-    if (!include_object && cb.other == m.object) {
-      // The object is the closest thing but is ignored: look at the shelf alone.
-      ClosestCallback shelf_only;
-      shelf_only.m_closestDistanceThreshold = margin;
-      for (auto& e : m.env) {
-        if (e.get() == m.object) continue;
-        m.world.contactPairTest(l.obj.get(), e.get(), shelf_only);
-      }
-      cb = shelf_only;
-      if (cb.other == nullptr) continue;
-    }
-    if (cb.min_distance < margin && cb.min_distance < report.distance) {
-      report.collides = true;
-      report.distance = cb.min_distance;
-      report.robot_link = m.model->link(l.link).name;
-      report.other = cb.other == m.object ? "object" : "shelf";
-    }
+    m.test(l, T[static_cast<size_t>(l.link)], margin, include_object, &report);
+  }
+  if (!report.collides) report.distance = 0;
+  return report;
+}
+
+CollisionReport CollisionChecker::check_gripper(const Pose& tcp, double fingers, double margin,
+                                                bool include_object, double finger_margin) const {
+  Impl& m = *impl_;
+  // Hand and finger poses relative to the TCP do not depend on the arm's joints.
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(m.model->num_dofs());
+  q[panda::kFingerDof0] = q[panda::kFingerDof1] = fingers;
+  const std::vector<Pose> T = m.model->forward_kinematics(Pose::Identity(), q);
+  const Pose world_T_root = tcp * T[static_cast<size_t>(m.tcp)].inverse();
+  CollisionReport report;
+  report.distance = 1e9;
+  for (size_t i : m.gripper) {
+    auto& l = m.links[i];
+    const double mg = l.finger && finger_margin >= 0 ? finger_margin : margin;
+    m.test(l, world_T_root * T[static_cast<size_t>(l.link)], mg, include_object, &report);
   }
   if (!report.collides) report.distance = 0;
   return report;

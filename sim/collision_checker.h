@@ -33,6 +33,11 @@ class CollisionChecker {
   // include_object). Fingers can be left out (e.g. for a grasp, whose pads touch on purpose).
   CollisionReport check(const Eigen::VectorXd& q, double margin, bool include_object,
                         bool include_fingers = true) const;
+  // The hand and fingers alone (no arm, no IK) with the TCP at `tcp` and each finger opened by
+  // `fingers` m: a cheap first test of a candidate hand pose before solving IK for it. The
+  // fingers are checked with `finger_margin` (< 0: the same margin as the hand).
+  CollisionReport check_gripper(const Pose& tcp, double fingers, double margin, bool include_object,
+                                double finger_margin = -1) const;
   // Checks the straight joint-space segment a -> b at steps of at most `max_step` rad.
   CollisionReport check_segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double margin,
                                 bool include_object, double max_step = 0.02) const;

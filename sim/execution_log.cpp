@@ -14,6 +14,12 @@ std::string ExecutionLog::to_csv() const {
         "robot_shelf_force";
   for (long i = 0; i < nq; ++i) os << ",q" << i;
   for (long i = 0; i < nq; ++i) os << ",tau" << i;
+  os << ",cartesian,n_f";
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) os << ",T" << i << j;
+  for (int i = 0; i < 6; ++i) os << ",eta" << i;
+  for (const char* w : {"cmd", "meas"})
+    for (const char* c : {"fx", "fy", "fz", "mx", "my", "mz"}) os << ",wrench_" << w << "_" << c;
   os << "\n";
   for (const LogRow& r : rows) {
     const Eigen::Quaterniond qo(r.object.linear()), qt(r.tcp.linear());
@@ -27,6 +33,12 @@ std::string ExecutionLog::to_csv() const {
     os << "," << r.hand_object_force << "," << r.robot_shelf_force;
     for (long i = 0; i < nq; ++i) os << "," << r.q[i];
     for (long i = 0; i < nq; ++i) os << "," << (i < r.tau.size() ? r.tau[i] : 0.0);
+    os << "," << (r.cartesian ? 1 : 0) << "," << r.n_f;
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) os << "," << r.T(i, j);
+    for (int i = 0; i < 6; ++i) os << "," << r.eta[i];
+    for (int i = 0; i < 6; ++i) os << "," << r.wrench_commanded[i];
+    for (int i = 0; i < 6; ++i) os << "," << r.wrench_measured[i];
     os << "\n";
   }
   return os.str();

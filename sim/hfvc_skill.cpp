@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "geometry/cpu_clock.h"
+#include "sim/hfvc_approach.h"
 #include "sim/panda.h"
 #include "sim/skill_runner.h"
 
@@ -35,50 +36,6 @@ HandCommand hand_command_from_hfvc(const HfvcCommand& c, const Pose& tcp_pose) {
   return h;
 }
 
-namespace {
-
-// Hand axes to try for a contact with outward normal n (world): straight along -n, then tilted
-// towards the inside of the shelf (+x) and downwards, then sideways (either way, so the wrist
-// can lean away from a side wall the object stands next to), up to max_tilt; four rolls each.
-std::vector<Pose> precontact_candidates(const Eigen::Vector3d& point, const Eigen::Vector3d& n,
-                                        double offset, double max_tilt) {
-  const Eigen::Vector3d a = -n.normalized();
-  std::vector<Eigen::Vector3d> dirs{a};
-  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(),
-                        z = Eigen::Vector3d::UnitZ();
-  // Sideways tilts only after all the others: they put the arm across the shelf, which a
-  // pose in the open middle does not need.
-  for (const std::vector<Eigen::Vector3d>& group :
-       {std::vector<Eigen::Vector3d>{-z, x}, std::vector<Eigen::Vector3d>{y, -y}}) {
-    for (const double deg : {20.0, 40.0, 60.0}) {
-      const double t = deg * M_PI / 180;  // exact: 60° must pass a 60° max_tilt
-      if (t > max_tilt + 1e-9) break;
-      for (const Eigen::Vector3d& u : group) {
-        Eigen::Vector3d w = u - u.dot(a) * a;
-        if (w.norm() < 1e-6) continue;
-        w.normalize();
-        dirs.push_back(std::cos(t) * a + std::sin(t) * w);
-      }
-    }
-  }
-  std::vector<Pose> out;
-  for (const Eigen::Vector3d& d : dirs) {
-    if (d.z() > 0.5 || d.x() < -0.5) continue;  // from below or from behind the shelf's back
-    for (int roll = 0; roll < 4; ++roll) {
-      Pose T = Pose::Identity();
-      T.linear() = frame_from_z(d, roll * M_PI / 2);
-      // Off the point along its normal whatever the tilt (the pre-contact pose): the
-      // approach then moves the tips straight onto the surface, and a tilted hand keeps its
-      // tips as far from a neighbouring wall as the contact point is.
-      T.translation() = point - offset * a;
-      out.push_back(T);
-    }
-  }
-  return out;
-}
-
-}  // namespace
-
 double assumed_hand_friction(double finger_friction, double env_friction, double factor) {
   const double mu = factor * finger_friction;
   // A top slide drags the object by hand friction against floor friction: told no more than the
@@ -88,6 +45,30 @@ double assumed_hand_friction(double finger_friction, double env_friction, double
     return env_friction + factor * (finger_friction - env_friction);
   return mu;
 }
+
+namespace {
+
+// Whether the command is established without the object having moved (sim/skill_options.h,
+// establish_*): the hand presses with the commanded force and pushes as hard as the
+// controller lets it along the velocity directions.
+bool command_established(const HandCommand& full, const ControlInfo& info, const Vector6d& ft,
+                         const CartesianControllerOptions& c, const SkillOptions& o) {
+  // Force-controlled directions: the hand presses with (most of) the commanded force.
+  if (full.T_f.rows() > 0) {
+    const double want = full.eta_f.norm();
+    // ft is what the environment exerts on the hand; the hand applies its negative.
+    const Eigen::VectorXd have = full.T_f * (-ft);
+    if (want > 1e-9 && have.dot(full.eta_f) / want < o.establish_force_fraction * want)
+      return false;
+  }
+  // Velocity-controlled directions: the target leads the hand by most of the controller's
+  // bound, so the hand pushes as hard as it will (an object that has not moved by then is
+  // stuck, not slow).
+  return info.error.head<3>().norm() >= o.establish_lead_fraction * c.max_position_lead ||
+         info.error.tail<3>().norm() >= o.establish_lead_fraction * c.max_rotation_lead;
+}
+
+}  // namespace
 
 Outcome execute_hfvc(World& world, const HfvcParameter& p, const SkillOptions& o,
                      ExecutionLog* log) {
@@ -110,50 +91,9 @@ Outcome execute_hfvc(World& world, const HfvcParameter& p, const SkillOptions& o
     return out;
   };
 
-  // 1. Pre-contact pose and a collision-free way there.
+  // 1. Everything that can be decided before moving: the synthesis at the start pose, then the
+  // hand's way to the pre-contact pose and through the whole motion (sim/hfvc_approach.h).
   run.set_phase("plan");
-  const Pose T_O = world.object_pose();
-  const Eigen::Vector3d c_w = T_O * p.contact_point;
-  const Eigen::Vector3d n_w = T_O.linear() * p.contact_normal.normalized();
-  std::string why;
-  const auto plan = run.plan_approach(
-      precontact_candidates(c_w, n_w, o.precontact_offset, o.max_approach_tilt), true, 0.0, &why);
-  if (!plan) {
-    out.status = ExecutionStatus::kNoApproach;
-    out.message = "no collision-free pre-contact pose: " + why;
-    return done();
-  }
-  run.set_phase("move");
-  if (!run.move_joints(plan->entry)) return done();
-  run.set_phase("enter");
-  if (!run.follow_waypoints(plan->line, o.cartesian_speed)) return done();
-
-  // 2. Approach along -normal until the F/T reading shows contact.
-  run.set_phase("approach");
-  run.cartesian().reset(plan->goal_tcp, plan->line.back());
-  Vector6d v = Vector6d::Zero();
-  v.head<3>() = plan->goal_tcp.linear().transpose() * (-n_w * o.approach_speed);
-  run.cartesian().set_command(HandCommand::velocity(v));
-  const long max_steps =
-      std::lround((o.precontact_offset + o.approach_overshoot) / o.approach_speed / dt);
-  bool touched = false;
-  for (long k = 0; k < max_steps; ++k) {
-    if (!run.cartesian_step()) return done();
-    if (world.ft_filtered().head<3>().norm() > o.contact_force) {
-      touched = true;
-      break;
-    }
-  }
-  if (!touched) {
-    out.status = ExecutionStatus::kNoContact;
-    out.message = "approach ended without contact";
-    out.contact_time_s = world.time() - t0;  // retreat anyway: the hand is near the object
-    return done();
-  }
-  out.contact_time_s = world.time() - t0;
-
-  // 3. HFVC loop.
-  run.set_phase("hfvc");
   HfvcProblem problem;
   problem.name = p.label;
   problem.primitive = world.spec().object.primitive;
@@ -166,11 +106,78 @@ Outcome execute_hfvc(World& world, const HfvcParameter& p, const SkillOptions& o
   problem.hand_friction = assumed_hand_friction(world.options().finger_friction,
                                                 problem.env_friction, o.hand_friction_factor);
   HfvcSynthesizer synth(problem, o.hfvc);
+  auto arrived = [&](const Pose& est) {
+    return (est.translation() - p.subgoal.translation()).norm() < o.arrived_position &&
+           rotation_angle(est.linear().transpose() * p.subgoal.linear()) < o.arrived_rotation;
+  };
+  {
+    const auto s0 = std::chrono::steady_clock::now();
+    const HfvcCommand first = synth.synthesize(problem.current);
+    out.synthesis_time_s +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+    ++out.syntheses;
+    if (!first.ok()) {
+      ++out.synthesis_failures;
+      if (arrived(problem.current)) {
+        out.status = ExecutionStatus::kCompleted;
+        out.message = "already at the subgoal (synthesis: " + first.message + ")";
+      } else {
+        run.fault(Fault::kSynthesisFailed, "HFVC synthesis at the start pose: " + first.message);
+      }
+      return done();
+    }
+  }
+  const HfvcApproach approach = HfvcApproachPlanner(planning_scene(world), o).plan(p);
+  if (!approach.feasible) {
+    out.status = ExecutionStatus::kNoApproach;
+    out.message = "no collision-free pre-contact pose: " + approach.message;
+    return done();
+  }
+  const ApproachPlan& plan = approach.plan;
+  run.set_phase("move");
+  if (!run.move_joints(plan.entry)) return done();
+  run.set_phase("enter");
+  if (!run.follow_waypoints(plan.line, o.cartesian_speed)) return done();
+
+  // 2. Approach along -normal until the F/T reading shows contact.
+  run.set_phase("approach");
+  const Pose T_O = world.object_pose();
+  const Eigen::Vector3d n_w = T_O.linear() * p.contact_normal.normalized();
+  run.cartesian().reset(plan.goal_tcp, plan.line.back());
+  Vector6d v = Vector6d::Zero();
+  v.head<3>() = plan.goal_tcp.linear().transpose() * (-n_w * o.approach_speed);
+  run.cartesian().set_command(HandCommand::velocity(v));
+  const long max_steps =
+      std::lround((o.precontact_offset + o.approach_overshoot) / o.approach_speed / dt);
+  bool touched = false;
+  for (long k = 0; k < max_steps; ++k) {
+    if (!run.cartesian_step()) return done();
+    if (world.ft_filtered().head<3>().norm() > o.contact_force) {
+      touched = true;
+      break;
+    }
+  }
+  out.contact_time_s = world.time() - t0;  // retreat in any case: the hand is near the object
+  if (touched && world.contacts().hand_object_force > 0) {
+    out.touch_point = world.contacts().hand_object_point;
+    out.touch_point_error = (out.touch_point - world.object_pose() * p.contact_point).norm();
+  }
+  if (!touched) {
+    out.status = ExecutionStatus::kNoContact;
+    out.message = "approach ended without contact";
+    return done();
+  }
+
+  // 3. HFVC loop. The stall rule (the reference's: neither position nor rotation error
+  // improved for stall_time) counts only once the command is established.
+  run.set_phase("hfvc");
   run.cartesian().set_target(world.tcp_pose());
   double best_pos = 1e9, best_rot = 1e9, last_improvement = world.time();
   double failing_since = -1;
   const double t_start = world.time();
-  HandCommand hand = HandCommand::hold();
+  bool established = false;
+  std::string last_failure;
+  HandCommand hand = HandCommand::hold();  // as synthesised (before the force ramp)
   for (long k = 0;; ++k) {
     const Pose est = run.estimate_object_pose();
     if (k % std::max(1, o.synthesis_period) == 0) {
@@ -185,25 +192,50 @@ Outcome execute_hfvc(World& world, const HfvcParameter& p, const SkillOptions& o
       } else {
         // Next to the subgoal the remaining error is mostly sideways or noise, which the
         // contact mode often cannot produce: that is arrival, not a fault.
-        if ((est.translation() - p.subgoal.translation()).norm() < o.arrived_position &&
-            rotation_angle(est.linear().transpose() * p.subgoal.linear()) < o.arrived_rotation) {
+        if (arrived(est)) {
           out.status = ExecutionStatus::kCompleted;
           out.message = "HFVC at the subgoal (synthesis: " + cmd.message + ")";
           return done();
         }
         ++out.synthesis_failures;
         hand = HandCommand::hold();
+        last_failure = cmd.message;
         if (failing_since < 0) failing_since = world.time();
-        if (world.time() - failing_since >= o.synthesis_failure_time) {
+        // Once the object has been moved, a failing synthesis holds the hand and the stall rule
+        // ends the skill where the object got to (the reference's termination); before that it
+        // is a fault.
+        if (!established && world.time() - failing_since >= o.synthesis_failure_time) {
           run.fault(Fault::kSynthesisFailed, std::string("HFVC synthesis: ") + cmd.message);
           return done();
         }
       }
-      run.cartesian().set_command(hand);
     }
+    HandCommand applied = hand;
+    if (o.command_ramp_time > 0) {
+      const double ramp = std::min(1.0, (world.time() - t_start) / o.command_ramp_time);
+      applied.eta_f *= ramp;
+      applied.eta_v *= ramp;
+    }
+    run.cartesian().set_command(applied);
     if (!run.cartesian_step()) return done();
     const double pe = (est.translation() - p.subgoal.translation()).norm();
     const double re = rotation_angle(est.linear().transpose() * p.subgoal.linear());
+    if (!established) {
+      const bool moved =
+          (est.translation() - out.start_pose.translation()).norm() >= o.establish_motion ||
+          rotation_angle(est.linear().transpose() * out.start_pose.linear()) >=
+              o.establish_rotation;
+      established = moved || command_established(hand, run.control_info(), world.ft_filtered(),
+                                                 run.cartesian().options(), o);
+      if (established) {
+        out.established_time_s = world.time() - t0;
+        last_improvement = world.time();
+      } else if (world.time() - t_start > o.establish_time_limit) {
+        out.status = ExecutionStatus::kCompleted;
+        out.message = "HFVC command never established (object did not move)";
+        return done();
+      }
+    }
     bool improved = false;
     if (pe < best_pos - o.improve_position) {
       best_pos = pe;
@@ -214,15 +246,16 @@ Outcome execute_hfvc(World& world, const HfvcParameter& p, const SkillOptions& o
       improved = true;
     }
     if (improved) last_improvement = world.time();
-    if (world.time() - t_start > o.stall_grace && world.time() - last_improvement > o.stall_time)
-      break;
+    if (established && world.time() - last_improvement > o.stall_time) break;
     if (world.time() - t_start > o.hfvc_time_limit) {
       run.fault(Fault::kTimeLimit, "HFVC did not stop improving within the time limit");
       return done();
     }
   }
   out.status = ExecutionStatus::kCompleted;
-  out.message = "HFVC stopped improving";
+  out.message = failing_since >= 0
+                    ? "HFVC stopped improving (synthesis failing: " + last_failure + ")"
+                    : "HFVC stopped improving";
   return done();
 }
 

@@ -2,7 +2,9 @@
 
 #include <ceres/ceres.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <random>
 
 namespace shelfplan {
@@ -72,6 +74,32 @@ class PoseCost : public ceres::CostFunction {
   IkOptions o_;
 };
 
+// Damped least squares from q (in place). True when within tolerance.
+bool local_ik(const RobotModel& model, const Pose& base, int link, const Pose& target,
+              const IkOptions& o, Eigen::VectorXd* q, double* pe, double* re) {
+  const int n = o.num_dofs;
+  const Eigen::VectorXd lo = model.lower_limits(), hi = model.upper_limits();
+  for (int it = 0; it <= 8; ++it) {
+    const Pose T = model.link_pose(base, *q, link);
+    Vector6d e;
+    e.head<3>() = target.translation() - T.translation();
+    const Eigen::AngleAxisd aa(target.linear() * T.linear().transpose());  // world frame
+    e.tail<3>() = aa.angle() * aa.axis();
+    *pe = e.head<3>().norm();
+    *re = aa.angle();
+    if (*pe <= o.position_tolerance && *re <= o.rotation_tolerance) return true;
+    if (it == 8) break;
+    const Eigen::MatrixXd J = model.jacobian(base, *q, link).leftCols(n);
+    const Eigen::Matrix<double, 6, 6> A =
+        J * J.transpose() + 1e-6 * Eigen::Matrix<double, 6, 6>::Identity();
+    const Eigen::VectorXd dq = J.transpose() * A.ldlt().solve(e);
+    if (dq.cwiseAbs().maxCoeff() > 0.5) return false;  // far from the seed: not a local move
+    for (int i = 0; i < n; ++i)
+      (*q)[i] = std::clamp((*q)[i] + dq[i], lo[i] + o.limit_margin, hi[i] - o.limit_margin);
+  }
+  return false;
+}
+
 }  // namespace
 
 IkResult solve_ik(const RobotModel& model, const Pose& base, int link, const Pose& target,
@@ -84,6 +112,23 @@ IkResult solve_ik(const RobotModel& model, const Pose& base, int link, const Pos
   best.q = seed;
   double best_err = 1e18;
   bool any_reached = false;
+  if (o.local_first) {
+    Eigen::VectorXd q = seed;
+    double pe = 0, re = 0;
+    const bool inside = ((q.head(n) - lo.head(n)).array() >= o.limit_margin).all() &&
+                        ((hi.head(n) - q.head(n)).array() >= o.limit_margin).all();
+    if (inside && local_ik(model, base, link, target, o, &q, &pe, &re)) {
+      any_reached = true;
+      if (!accept || accept(q)) {
+        best.status = IkStatus::kSolved;
+        best.q = q;
+        best.position_error = pe;
+        best.rotation_error = re;
+        best.message = "solved locally from the seed";
+        return best;
+      }
+    }
+  }
   for (int s = 0; s < o.seeds; ++s) {
     Eigen::VectorXd q0 = seed;
     if (s == 1) q0.head(n) = posture.head(n);

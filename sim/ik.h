@@ -22,6 +22,10 @@ struct IkOptions {
   int seeds = 12;  // the given seed, the posture, then uniform random configurations
   uint64_t random_seed = 1;
   int max_iterations = 60;
+  // Try a few damped least-squares steps from the seed first (joint limits clamped), and take
+  // that solution when it converges and is accepted: for the waypoints of a straight line,
+  // which start next to their solution, this costs ~10 us against ~0.2 ms per Ceres solve.
+  bool local_first = false;
 };
 
 enum class IkStatus { kSolved, kNotReached, kRejected };

@@ -46,7 +46,9 @@ bool Outcome::has_fault(Fault f) const {
 void evaluate_outcome(const Primitive& primitive, const Pose& reached,
                       const PreconditionThresholds& th, Outcome* o) {
   o->reached_pose = reached;
-  o->add_to_subgoal = add_distance(reached, o->subgoal, primitive.model_points());
+  const std::vector<Eigen::Vector3d> pts = primitive.model_points();
+  o->add_to_subgoal = add_distance(reached, o->subgoal, pts);
+  o->add_start_to_subgoal = add_distance(o->start_pose, o->subgoal, pts);
   o->position_error = (reached.translation() - o->subgoal.translation()).norm();
   o->rotation_error = rotation_angle(reached.linear().transpose() * o->subgoal.linear());
   // The object-frame direction that is up at the subgoal, seen at the reached pose.
@@ -55,7 +57,8 @@ void evaluate_outcome(const Primitive& primitive, const Pose& reached,
   o->up_axis_angle = std::acos(c);
   o->preconditions_satisfied = o->status == ExecutionStatus::kCompleted && o->faults.empty() &&
                                o->up_axis_angle <= th.max_up_axis_angle &&
-                               o->add_to_subgoal <= th.max_add;
+                               o->add_start_to_subgoal > 0 && o->add_to_subgoal <= th.max_add &&
+                               o->add_to_subgoal <= (1 - th.min_progress) * o->add_start_to_subgoal;
 }
 
 }  // namespace shelfplan

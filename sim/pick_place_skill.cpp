@@ -32,51 +32,12 @@ double approach_cost(const Eigen::Vector3d& a) {
   return std::min(down, front);
 }
 
-using Accept = std::function<bool(const Eigen::VectorXd&)>;
-
-// Joint waypoints of a straight TCP line T0 -> T1 (position interpolated, rotation slerped),
-// at most 1 cm and 0.05 rad apart, starting at q0 (which must be at T0). Each waypoint is
-// solved from the previous one so the line stays on one IK branch; `accept` vetoes waypoints.
-bool ik_line(const World& world, const SkillOptions& o, double max_jump, const Eigen::VectorXd& q0,
-             const Pose& T0, const Pose& T1, const Accept& accept,
-             std::vector<Eigen::VectorXd>* out, std::string* why) {
-  const double len = (T1.translation() - T0.translation()).norm();
-  const double ang = rotation_angle(T0.linear().transpose() * T1.linear());
-  const int n = std::max(1, static_cast<int>(std::ceil(std::max(len / 0.01, ang / 0.05))));
-  const Eigen::Quaterniond r0(T0.linear()), r1(T1.linear());
-  IkOptions local = o.ik;
-  local.seeds = 2;
-  out->assign(1, q0);
-  for (int k = 1; k <= n; ++k) {
-    const double s = static_cast<double>(k) / n;
-    const Pose T = make_pose(T0.translation() + s * (T1.translation() - T0.translation()),
-                             r0.slerp(s, r1).toRotationMatrix());
-    const IkResult r = solve_ik(world.model(), world.spec().robot_base, world.tcp_link(), T,
-                                out->back(), out->back(), local, accept);
-    if (!r.ok()) {
-      *why =
-          std::string("waypoint ") + std::to_string(k) + "/" + std::to_string(n) + ": " + r.message;
-      return false;
-    }
-    if ((r.q - out->back()).cwiseAbs().maxCoeff() > max_jump) {
-      *why = "IK branch jumps at waypoint " + std::to_string(k) + "/" + std::to_string(n);
-      return false;
-    }
-    out->push_back(r.q);
-  }
-  return true;
-}
+using Accept = ConfigurationFilter;
 
 Eigen::VectorXd with_fingers(Eigen::VectorXd q, double per_finger) {
   q[panda::kFingerDof0] = q[panda::kFingerDof1] = per_finger;
   return q;
 }
-
-struct Plan {
-  Grasp grasp;
-  ApproachPlan approach;  // to the pre-grasp pose
-  std::vector<Eigen::VectorXd> descend, lift, transfer, lower, retreat;
-};
 
 }  // namespace
 
@@ -96,37 +57,33 @@ std::vector<Grasp> ranked_grasps(const Primitive& primitive, const Pose& object_
   return out;
 }
 
-namespace {
+struct PickPlaceMotionPlanner::Impl {
+  PlanningScene scene;
+  SkillOptions o;
+  PickPlaceOptions pp;
+  CollisionChecker at_start;
+  Impl(const PlanningScene& s, const SkillOptions& so, const PickPlaceOptions& ppo)
+      : scene(s),
+        o(so),
+        pp(ppo),
+        at_start(*s.model, s.robot_base, s.shelf, s.object, s.object_pose) {}
 
-class PickPlacePlanner {
- public:
-  PickPlacePlanner(SkillRunner& run, const SkillOptions& o, const PickPlaceOptions& pp,
-                   const Pose& placement)
-      : run_(run),
-        world_(run.world()),
-        o_(o),
-        pp_(pp),
-        placement_(placement),
-        at_start_(world_.model(), world_.spec().robot_base, world_.spec().shelf,
-                  world_.spec().object, world_.object_pose()),
-        at_place_(world_.model(), world_.spec().robot_base, world_.spec().shelf,
-                  world_.spec().object, placement) {}
-
-  std::optional<Plan> plan(const Grasp& g, std::string* why) {
-    const Pose T_O = world_.object_pose();
+  bool plan_grasp(const Grasp& g, const Pose& placement, const CollisionChecker& at_place,
+                  PickPlaceMotion* plan, std::string* why) const {
+    const Pose T_O = scene.object_pose;
     const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
     const Pose G0 = T_O * g.object_T_tcp;
-    const double back = g.depth + pp_.pregrasp_clearance;
+    const double back = g.depth + pp.pregrasp_clearance;
     const Pose pre0 = shifted(G0, -back * G0.linear().col(2));
-    const Pose lift0 = shifted(G0, o_.lift_height * up);
-    const Pose G1 = shifted(placement_ * g.object_T_tcp, o_.place_clearance * up);
-    const Pose above1 = shifted(G1, o_.lift_height * up);
+    const Pose lift0 = shifted(G0, o.lift_height * up);
+    const Pose G1 = shifted(placement * g.object_T_tcp, o.place_clearance * up);
+    const Pose above1 = shifted(G1, o.lift_height * up);
     const Pose post1 = shifted(G1, -back * G1.linear().col(2));
     const double open = panda::kFingerMax, held = 0.5 * g.width;
     // The open fingers straddle the object with little room for wide grasps: give them at most
     // half of that room as clearance.
-    const double finger_margin = std::min(o_.collision_margin, 0.5 * (open - held));
-    const double m = o_.collision_margin;
+    const double finger_margin = std::min(o.collision_margin, 0.5 * (open - held));
+    const double m = o.collision_margin;
     auto free_open = [&](const CollisionChecker& c) {
       return [&c, m, finger_margin](const Eigen::VectorXd& q) {
         return !c.check(q, m, true, false).collides && !c.check(q, finger_margin, true).collides;
@@ -135,67 +92,95 @@ class PickPlacePlanner {
     // Carrying: the arm must clear the shelf, and the carried object (where the grasp puts it)
     // the walls; the floor only needs to be not penetrated (the object starts and ends on it).
     const Pose tcp_T_object = g.object_T_tcp.inverse();
-    const std::vector<Eigen::Vector3d> pts = world_.spec().object.primitive.model_points();
-    const std::vector<Plane> planes = world_.spec().shelf.planes();
+    const std::vector<Eigen::Vector3d> pts = scene.object.primitive.model_points();
+    const std::vector<Plane> planes = scene.shelf.planes();
+    const int tcp = scene.tcp_link();
     const Accept carry = [&](const Eigen::VectorXd& q) {
-      if (at_start_.check(q, m, false).collides) return false;
-      const Pose T =
-          world_.model().link_pose(world_.spec().robot_base, q, world_.tcp_link()) * tcp_T_object;
+      if (at_start.check(q, m, false).collides) return false;
+      const Pose T = scene.model->link_pose(scene.robot_base, q, tcp) * tcp_T_object;
       for (const Plane& p : planes) {
-        const double need = p.name == "floor" ? -0.002 : pp_.carried_object_margin;
+        const double need = p.name == "floor" ? -0.002 : pp.carried_object_margin;
         for (const Eigen::Vector3d& x : pts)
           if (p.signed_distance(T * x) < need) return false;
       }
       return true;
     };
 
-    Plan plan;
-    plan.grasp = g;
+    plan->grasp = g;
     std::string w;
-    const auto a = run_.plan_approach({pre0}, true, open, &w);
+    const auto a = plan_tcp_approach(scene, at_start, {pre0}, true, open, o, &w);
     if (!a) {
       *why = "pre-grasp: " + w;
-      return std::nullopt;
+      return false;
     }
-    plan.approach = *a;
-    if (!ik_line(world_, o_, pp_.max_joint_jump, a->line.back(), pre0, G0, free_open(at_start_),
-                 &plan.descend, &w)) {
+    plan->approach = *a;
+    const double jump = pp.max_joint_jump;
+    if (!ik_line(scene, o.ik, jump, a->line.back(), pre0, G0, free_open(at_start), &plan->descend,
+                 &w)) {
       *why = "descent to the grasp: " + w;
-      return std::nullopt;
+      return false;
     }
-    if (!ik_line(world_, o_, pp_.max_joint_jump, with_fingers(plan.descend.back(), held), G0, lift0,
-                 carry, &plan.lift, &w)) {
+    if (!ik_line(scene, o.ik, jump, with_fingers(plan->descend.back(), held), G0, lift0, carry,
+                 &plan->lift, &w)) {
       *why = "lift: " + w;
-      return std::nullopt;
+      return false;
     }
-    if (!ik_line(world_, o_, pp_.max_joint_jump, plan.lift.back(), lift0, above1, carry,
-                 &plan.transfer, &w)) {
+    if (!ik_line(scene, o.ik, jump, plan->lift.back(), lift0, above1, carry, &plan->transfer, &w)) {
       *why = "transfer: " + w;
-      return std::nullopt;
+      return false;
     }
-    if (!ik_line(world_, o_, pp_.max_joint_jump, plan.transfer.back(), above1, G1, carry,
-                 &plan.lower, &w)) {
+    if (!ik_line(scene, o.ik, jump, plan->transfer.back(), above1, G1, carry, &plan->lower, &w)) {
       *why = "placing: " + w;
-      return std::nullopt;
+      return false;
     }
-    if (!ik_line(world_, o_, pp_.max_joint_jump, with_fingers(plan.lower.back(), open), G1, post1,
-                 free_open(at_place_), &plan.retreat, &w)) {
+    if (!ik_line(scene, o.ik, jump, with_fingers(plan->lower.back(), open), G1, post1,
+                 free_open(at_place), &plan->retreat, &w)) {
       *why = "retreat: " + w;
-      return std::nullopt;
+      return false;
     }
-    return plan;
+    return true;
   }
-
- private:
-  SkillRunner& run_;
-  World& world_;
-  const SkillOptions& o_;
-  const PickPlaceOptions& pp_;
-  Pose placement_;
-  CollisionChecker at_start_, at_place_;
 };
 
-}  // namespace
+PickPlaceMotionPlanner::PickPlaceMotionPlanner(const PlanningScene& scene,
+                                               const SkillOptions& options,
+                                               const PickPlaceOptions& pp)
+    : impl_(std::make_unique<Impl>(scene, options, pp)) {}
+PickPlaceMotionPlanner::~PickPlaceMotionPlanner() = default;
+
+PickPlaceMotion PickPlaceMotionPlanner::plan(const PickPlaceParameter& p) const {
+  const Impl& m = *impl_;
+  PickPlaceMotion out;
+  GraspOptions gopt = m.pp.grasps;
+  gopt.max_width = m.o.max_grasp_width;
+  std::vector<Grasp> candidates;
+  if (p.grasp)
+    candidates.push_back(*p.grasp);
+  else
+    candidates = ranked_grasps(m.scene.object.primitive, m.scene.object_pose, p.placement, gopt);
+  const CollisionChecker at_place(*m.scene.model, m.scene.robot_base, m.scene.shelf, m.scene.object,
+                                  p.placement);
+  std::string why = candidates.empty() ? "no antipodal grasp fits the hand" : "";
+  for (const Grasp& g : candidates) {
+    ++out.grasps_tried;
+    std::string w;
+    PickPlaceMotion plan;
+    if (m.plan_grasp(g, p.placement, at_place, &plan, &w)) {
+      plan.grasps_tried = out.grasps_tried;
+      plan.feasible = true;
+      plan.message = "grasp " + g.label;
+      return plan;
+    }
+    why = g.label + ": " + w;
+  }
+  out.message = "no grasp with a feasible pick-and-place motion (last: " + why + ")";
+  return out;
+}
+
+PickPlaceMotion plan_pick_place(const PlanningScene& scene, const PickPlaceParameter& parameter,
+                                const SkillOptions& options, const PickPlaceOptions& pp) {
+  return PickPlaceMotionPlanner(scene, options, pp).plan(parameter);
+}
 
 Outcome execute_pick_place(World& world, const PickPlaceParameter& p, const SkillOptions& o,
                            const PickPlaceOptions& pp, ExecutionLog* log, PickPlaceReport* report) {
@@ -211,10 +196,16 @@ Outcome execute_pick_place(World& world, const PickPlaceParameter& p, const Skil
   JointController joints(world.model(), world.spec().robot_base, panda::kArmDofs, o.joint);
   bool moved = false;
 
+  FingerCommand open_cmd;
+  open_cmd.mode = FingerCommand::Mode::kPosition;
+  open_cmd.position = panda::kFingerMax;
   auto done = [&]() {
-    if (moved && !run.faulted()) {
-      run.set_phase("settle");
-      run.hold(o.settle_time);
+    if (moved && run.faulted()) {
+      // Let go (a faulted run may still hold the object) and back off before reading.
+      run.set_fingers(open_cmd);
+      run.finish(o.retreat_distance);
+    } else if (moved) {
+      run.finish(0.0);  // retreated already: wait for the object to rest
     }
     evaluate_outcome(world.spec().object.primitive, world.object_pose(), o.thresholds, &out);
     out.sim_time_s = world.time() - t0;
@@ -227,28 +218,14 @@ Outcome execute_pick_place(World& world, const PickPlaceParameter& p, const Skil
 
   // 1. Plan everything first.
   run.set_phase("plan");
-  GraspOptions gopt = pp.grasps;
-  gopt.max_width = o.max_grasp_width;
-  std::vector<Grasp> candidates;
-  if (p.grasp)
-    candidates.push_back(*p.grasp);
-  else
-    candidates = ranked_grasps(world.spec().object.primitive, out.start_pose, p.placement, gopt);
-  PickPlacePlanner planner(run, o, pp, p.placement);
-  std::optional<Plan> plan;
-  std::string why = candidates.empty() ? "no antipodal grasp fits the hand" : "";
-  for (const Grasp& g : candidates) {
-    ++rep.grasps_tried;
-    std::string w;
-    plan = planner.plan(g, &w);
-    if (plan) break;
-    why = g.label + ": " + w;
-  }
-  if (!plan) {
+  const PickPlaceMotion motion = plan_pick_place(planning_scene(world), p, o, pp);
+  rep.grasps_tried = motion.grasps_tried;
+  if (!motion.feasible) {
     out.status = ExecutionStatus::kNoApproach;
-    out.message = "no grasp with a feasible pick-and-place motion (last: " + why + ")";
+    out.message = motion.message;
     return done();
   }
+  const PickPlaceMotion* plan = &motion;
   rep.grasp = plan->grasp;
 
   // Monitoring after every step: the time limit, and the grasp while the object is carried.
@@ -303,9 +280,6 @@ Outcome execute_pick_place(World& world, const PickPlaceParameter& p, const Skil
     return true;
   };
 
-  FingerCommand open_cmd;
-  open_cmd.mode = FingerCommand::Mode::kPosition;
-  open_cmd.position = panda::kFingerMax;
   FingerCommand squeeze;
   squeeze.mode = FingerCommand::Mode::kForce;
   squeeze.force = o.grasp_force;

@@ -14,11 +14,13 @@
 // finger friction WorldOptions::finger_friction): there is no weld or fixed constraint. A slip
 // is detected as object_lost: the object's pose relative to the hand drifts, the fingers close
 // past the grasp width, or a pad loses contact.
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "geometry/pose.h"
 #include "sim/grasp.h"
+#include "sim/motion_planning.h"
 #include "sim/outcome.h"
 #include "sim/skill_options.h"
 #include "sim/world.h"
@@ -57,6 +59,35 @@ struct PickPlaceOptions {
   double time_limit = 30;                // s of simulated time for the whole skill
   GraspOptions grasps;                   // max_width is taken from SkillOptions::max_grasp_width
 };
+
+// The whole pick-and-place motion, planned without moving (what execute_pick_place runs).
+struct PickPlaceMotion {
+  bool feasible = false;
+  std::string message;  // the chosen grasp, or why none works (the last candidate's reason)
+  Grasp grasp;
+  int grasps_tried = 0;
+  ApproachPlan approach;                                                 // to the pre-grasp pose
+  std::vector<Eigen::VectorXd> descend, lift, transfer, lower, retreat;  // joint waypoints
+};
+
+// Plans for one scene and many parameters (the collision checker at the start pose is built
+// once; one at the placement per call). Grasp candidates: the parameter's, or ranked_grasps().
+class PickPlaceMotionPlanner {
+ public:
+  PickPlaceMotionPlanner(const PlanningScene& scene, const SkillOptions& options,
+                         const PickPlaceOptions& pp = {});
+  ~PickPlaceMotionPlanner();
+  PickPlaceMotionPlanner(const PickPlaceMotionPlanner&) = delete;
+  PickPlaceMotionPlanner& operator=(const PickPlaceMotionPlanner&) = delete;
+  PickPlaceMotion plan(const PickPlaceParameter& parameter) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+PickPlaceMotion plan_pick_place(const PlanningScene& scene, const PickPlaceParameter& parameter,
+                                const SkillOptions& options, const PickPlaceOptions& pp = {});
 
 // What the skill chose, for reports.
 struct PickPlaceReport {

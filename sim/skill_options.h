@@ -23,15 +23,34 @@ struct SkillOptions {
   double collision_margin = 0.005;  // m, planning clearance robot-shelf and robot-object
   double entry_clearance = 0.10;    // m, TCP in front of the shelf opening before entering
   double max_approach_tilt = 60.0 * M_PI / 180;  // rad, hand axis tilt from the contact normal
+  // The hand carried rigidly with the object to the subgoal (sim/hfvc_approach.h) must stay this
+  // far from the shelf at follow_samples poses (the palm must not scrape the floor), and the arm
+  // IK-continuous (at most max_joint_jump rad between 1 cm / 0.05 rad waypoints).
+  double follow_margin = 0.008;  // m
+  int follow_samples = 4;
+  double max_joint_jump = 0.2;  // rad
   // Approach and contact.
   double precontact_offset = 0.03;   // m off the contact point along its normal
   double approach_speed = 0.03;      // m/s
   double approach_overshoot = 0.03;  // m past the contact point before giving up
   double contact_force = 1.0;        // N on the filtered F/T reading = contact
   // HFVC loop.
-  int synthesis_period = 1;        // control steps per re-synthesis (1 = every step)
-  double stall_time = 0.1;         // s without improvement of position or rotation = done
-  double stall_grace = 0.3;        // s after contact before the stall rule applies (force build-up)
+  int synthesis_period = 1;  // control steps per re-synthesis (1 = every step)
+  double stall_time = 0.1;   // s without improvement of position or rotation = done
+  // The stall rule counts only once the command is established: the object has moved
+  // establish_motion / establish_rotation from its start, or the hand can do no more — the
+  // measured wrench along the commanded force reaches establish_force_fraction of eta_f AND the
+  // velocity-controlled target leads the hand by establish_lead_fraction of the controller's
+  // bound (it pushes as hard as it will). Never established within establish_time_limit after
+  // contact: the skill ends (nothing moved, so not satisfied).
+  double establish_force_fraction = 0.8;
+  double establish_lead_fraction = 0.8;
+  double establish_motion = 0.002;               // m
+  double establish_rotation = 1.0 * M_PI / 180;  // rad
+  double establish_time_limit = 2.0;             // s
+  // The HFVC command (force and velocity) ramps up linearly over this time after contact
+  // (0 = at once): a gentle start, and the way tests make a slide whose force takes 1 s to build.
+  double command_ramp_time = 0;    // s
   double improve_position = 2e-4;  // m: a smaller decrease is no improvement
   double improve_rotation = 2e-3;  // rad
   double hfvc_time_limit = 8.0;    // s
@@ -46,7 +65,13 @@ struct SkillOptions {
   double arrived_rotation = 5.0 * M_PI / 180;  // rad
   // After the skill.
   double retreat_distance = 0.02;  // m back along the approach
-  double settle_time = 0.3;        // s with the hand away before the reached pose is read
+  double settle_time = 0.3;        // s of holding after a pick-and-place before the retreat
+  // The outcome is read once the object has been below these speeds for rest_window, or after
+  // rest_time_limit (Outcome::settle_capped).
+  double rest_speed = 0.005;                   // m/s
+  double rest_angular_speed = 5 * M_PI / 180;  // rad/s
+  double rest_window = 0.15;                   // s
+  double rest_time_limit = 2.0;                // s
   // Pick-and-place.
   double grasp_force = 20;         // N per finger
   double lift_height = 0.04;       // m
@@ -93,11 +118,21 @@ struct LogRow {
   Vector6d ft = Vector6d::Zero();
   Eigen::VectorXd q, tau;
   double hand_object_force = 0, robot_shelf_force = 0;
+  // The Cartesian controller's command in the TCP frame when it drives the arm (HFVC: the
+  // synthesised T = [T_f; T_v], eta_f, eta_v mapped to the TCP frame); cartesian false for
+  // joint-space moves. wrench_commanded: the controller's hand wrench (S_v e + S_f f_e - D v);
+  // wrench_measured: the wrench the hand applies to the environment (-F/T), both [f; m] TCP.
+  bool cartesian = false;
+  int n_f = 0;
+  Matrix6d T = Matrix6d::Identity();
+  Vector6d eta = Vector6d::Zero();  // eta_f (n_f entries) then eta_v
+  Vector6d wrench_commanded = Vector6d::Zero(), wrench_measured = Vector6d::Zero();
 };
 
 struct ExecutionLog {
   std::vector<LogRow> rows;
-  // t, phase, object xyz + quaternion wxyz, tcp xyz + wxyz, target xyz, F/T (6), forces, q, tau.
+  // t, phase, object xyz + quaternion wxyz, tcp xyz + wxyz, target xyz, F/T (6), forces, q, tau,
+  // then the command: cartesian, n_f, T (36, row-major), eta (6), commanded and measured wrench.
   std::string to_csv() const;
 };
 

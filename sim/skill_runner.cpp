@@ -8,18 +8,6 @@
 
 namespace shelfplan {
 
-Eigen::Matrix3d frame_from_z(const Eigen::Vector3d& z_in, double roll) {
-  const Eigen::Vector3d z = z_in.normalized();
-  const Eigen::Vector3d ref =
-      std::abs(z.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
-  const Eigen::Vector3d x = ref.cross(z).normalized();
-  Eigen::Matrix3d R;
-  R.col(0) = x;
-  R.col(1) = z.cross(x);
-  R.col(2) = z;
-  return R * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-}
-
 SkillRunner::SkillRunner(World& world, const SkillOptions& options, Outcome* outcome,
                          ExecutionLog* log)
     : world_(world),
@@ -46,6 +34,7 @@ void SkillRunner::set_fingers(const FingerCommand& f) {
 }
 
 void SkillRunner::fault(Fault f, const std::string& message) {
+  if (!record_faults_) return;
   if (!outcome_->has_fault(f)) outcome_->faults.push_back(f);
   if (outcome_->status != ExecutionStatus::kFault) {
     outcome_->status = ExecutionStatus::kFault;
@@ -85,10 +74,10 @@ bool SkillRunner::check_faults(bool saturated) {
   if (p.z() < -0.02 || std::abs(p.x()) > s.depth() / 2 + 0.01 ||
       std::abs(p.y()) > s.width() / 2 + 0.01)
     fault(Fault::kObjectOffShelf, "the object left the shelf floor");
-  return !faulted();
+  return !record_faults_ || !faulted();
 }
 
-void SkillRunner::log_row(const Eigen::VectorXd& tau) {
+void SkillRunner::log_row(const Eigen::VectorXd& tau, bool cartesian) {
   if (!log_ || options_.log_period <= 0 || world_.steps() % options_.log_period != 0) return;
   LogRow r;
   r.t = world_.time();
@@ -101,23 +90,37 @@ void SkillRunner::log_row(const Eigen::VectorXd& tau) {
   r.tau = tau;
   r.hand_object_force = world_.contacts().hand_object_force;
   r.robot_shelf_force = world_.contacts().robot_shelf_force;
+  r.cartesian = cartesian;
+  r.wrench_measured = -world_.ft_filtered();
+  if (cartesian) {
+    const HandCommand& c = cartesian_.command();
+    r.n_f = static_cast<int>(c.T_f.rows());
+    r.T.topRows(r.n_f) = c.T_f;
+    r.T.bottomRows(6 - r.n_f) = c.T_v;
+    r.eta.head(r.n_f) = c.eta_f;
+    r.eta.tail(6 - r.n_f) = c.eta_v;
+    r.wrench_commanded = info_.wrench;
+  }
   log_->rows.push_back(std::move(r));
 }
 
 bool SkillRunner::step(const Eigen::VectorXd& tau, bool saturated) {
+  return step_impl(tau, saturated, false);
+}
+
+bool SkillRunner::step_impl(const Eigen::VectorXd& tau, bool saturated, bool cartesian) {
   world_.set_joint_torques(tau);
   world_.step();
   ++outcome_->steps;
-  log_row(tau);
+  log_row(tau, cartesian);
   if (hook_) hook_();
   return check_faults(saturated);
 }
 
 bool SkillRunner::cartesian_step() {
-  ControlInfo info;
   const Eigen::VectorXd tau =
-      cartesian_.torques(world_.q(), world_.qd(), world_.options().dt, &info);
-  return step(tau, info.saturated);
+      cartesian_.torques(world_.q(), world_.qd(), world_.options().dt, &info_);
+  return step_impl(tau, info_.saturated, true);
 }
 
 bool SkillRunner::hold(double seconds) {
@@ -217,63 +220,9 @@ bool SkillRunner::follow_waypoints(const std::vector<Eigen::VectorXd>& wps, doub
 std::optional<ApproachPlan> SkillRunner::plan_approach(const std::vector<Pose>& goals,
                                                        bool include_object, double fingers,
                                                        std::string* why) {
-  const RobotModel& m = world_.model();
-  const Pose& base = world_.spec().robot_base;
-  const int tcp = world_.tcp_link();
-  const double margin = options_.collision_margin;
   checker_.set_object_pose(world_.object_pose());
-  auto free = [&](const Eigen::VectorXd& q) {
-    return !checker_.check(q, margin, include_object).collides;
-  };
-  Eigen::VectorXd posture = panda_ready_posture();
-  posture[panda::kFingerDof0] = posture[panda::kFingerDof1] = fingers;
-  const double front = -world_.spec().shelf.depth() / 2;
-  std::string last = "no candidate pose";
-  for (const Pose& goal : goals) {
-    Eigen::VectorXd seed = world_.q();
-    seed[panda::kFingerDof0] = seed[panda::kFingerDof1] = fingers;
-    const IkResult g = solve_ik(m, base, tcp, goal, seed, posture, options_.ik, free);
-    if (!g.ok()) {
-      last = std::string("goal pose: ") + g.message;
-      continue;
-    }
-    // Entry: the same orientation in front of the opening; then a straight line in, solved
-    // backwards from the goal so the line stays on the goal's IK branch.
-    Pose entry = goal;
-    entry.translation().x() = std::min(goal.translation().x(), front - options_.entry_clearance);
-    const double len = (goal.translation() - entry.translation()).norm();
-    const int steps = std::max(1, static_cast<int>(std::ceil(len / 0.01)));
-    std::vector<Eigen::VectorXd> line{g.q};
-    IkOptions local = options_.ik;
-    local.seeds = 2;
-    bool ok = true;
-    for (int k = steps - 1; k >= 0 && ok; --k) {
-      Pose T = goal;
-      T.translation() =
-          entry.translation() + (goal.translation() - entry.translation()) * k / steps;
-      const IkResult r = solve_ik(m, base, tcp, T, line.back(), line.back(), local, free);
-      if (!r.ok() || (r.q - line.back()).cwiseAbs().maxCoeff() > 0.3) {
-        ok = false;
-        last = "straight entry blocked or discontinuous";
-        break;
-      }
-      line.push_back(r.q);
-    }
-    if (!ok) continue;
-    std::reverse(line.begin(), line.end());
-    const CollisionReport seg = checker_.check_segment(world_.q(), line.front(), margin, true);
-    if (seg.collides) {
-      last = "joint move to the entry pose collides (" + seg.robot_link + ")";
-      continue;
-    }
-    ApproachPlan plan;
-    plan.entry = line.front();
-    plan.line = std::move(line);
-    plan.goal_tcp = goal;
-    return plan;
-  }
-  if (why) *why = last;
-  return std::nullopt;
+  return plan_tcp_approach(planning_scene(world_), checker_, goals, include_object, fingers,
+                           options_, why);
 }
 
 Pose SkillRunner::estimate_object_pose() {
@@ -299,15 +248,45 @@ Pose SkillRunner::estimate_object_pose() {
 }
 
 void SkillRunner::finish(double retreat_distance) {
-  if (!faulted() && retreat_distance > 0) {
+  // After a fault the run is labelled already; the retreat and the wait only make the reached
+  // pose one where the object rests, so they record nothing more.
+  const bool was_faulted = faulted();
+  record_faults_ = !was_faulted;
+  if (retreat_distance > 0) {
     phase_ = "retreat";
     Pose back = world_.tcp_pose();
     back.translation() -= retreat_distance * back.linear().col(2);
-    if (move_line(back, options_.cartesian_speed, 0.0)) {
-      phase_ = "settle";
-      hold(options_.settle_time);
-    }
+    cartesian_.reset(world_.tcp_pose(), world_.q());
+    move_line(back, options_.cartesian_speed, 0.0);
   }
+  phase_ = "settle";
+  // Nothing moved yet (e.g. no approach): the world was never stepped, read it as it is.
+  if (outcome_->steps > 0) wait_for_rest();
+  record_faults_ = true;
+}
+
+void SkillRunner::wait_for_rest() {
+  const double dt = world_.options().dt;
+  const double t0 = world_.time();
+  const long window = std::max(1L, std::lround(options_.rest_window / dt));
+  const long cap = std::lround(options_.rest_time_limit / dt);
+  cartesian_.set_command(HandCommand::hold());
+  long still = 0, k = 0;
+  auto speeds = [&]() {
+    outcome_->final_speed = world_.object_linear_velocity().norm();
+    outcome_->final_angular_speed = world_.object_angular_velocity().norm();
+    return outcome_->final_speed < options_.rest_speed &&
+           outcome_->final_angular_speed < options_.rest_angular_speed;
+  };
+  for (; k < cap; ++k) {
+    still = speeds() ? still + 1 : 0;
+    if (still >= window) break;
+    // A fault while waiting (e.g. the object falls off the shelf) ends the wait for a run
+    // without one; after a fault nothing is recorded and the wait goes on.
+    if (!cartesian_step() && record_faults_) break;
+  }
+  outcome_->settle_time_s = world_.time() - t0;
+  outcome_->settle_capped = k >= cap && !speeds();
 }
 
 }  // namespace shelfplan

@@ -10,21 +10,11 @@
 
 #include "sim/collision_checker.h"
 #include "sim/controller.h"
+#include "sim/motion_planning.h"
 #include "sim/skill_options.h"
 #include "sim/world.h"
 
 namespace shelfplan {
-
-// Rotation whose z axis is `z`, with a deterministic x axis, turned by `roll` about z.
-Eigen::Matrix3d frame_from_z(const Eigen::Vector3d& z, double roll);
-
-// A planned way to put the TCP at a pose inside the shelf: a joint move to `entry` (in front of
-// the opening, same orientation), then the joint waypoints of a straight TCP line to `goal`.
-struct ApproachPlan {
-  Eigen::VectorXd entry;
-  std::vector<Eigen::VectorXd> line;  // entry .. goal, 1 cm apart (goal last)
-  Pose goal_tcp = Pose::Identity();
-};
 
 class SkillRunner {
  public:
@@ -67,12 +57,18 @@ class SkillRunner {
 
   void fault(Fault f, const std::string& message);
   bool faulted() const { return outcome_->status == ExecutionStatus::kFault; }
-  // Reads the reached pose after retreating `distance` along -z_tcp and settling.
+  // Ends a skill: retreats `retreat_distance` along -z_tcp (also after a fault: then no further
+  // faults are recorded) and waits until the object is at rest (SkillOptions::rest_*), filling
+  // the outcome's settle fields. The caller then reads the object pose.
   void finish(double retreat_distance);
+  // The last Cartesian step's control information (commanded wrench, error).
+  const ControlInfo& control_info() const { return info_; }
 
  private:
   bool check_faults(bool saturated);
-  void log_row(const Eigen::VectorXd& tau);
+  void log_row(const Eigen::VectorXd& tau, bool cartesian);
+  bool step_impl(const Eigen::VectorXd& tau, bool saturated, bool cartesian);
+  void wait_for_rest();
 
   World& world_;
   SkillOptions options_;
@@ -89,6 +85,8 @@ class SkillRunner {
   double last_estimate_time_ = -1;  // s; < 0: none yet
   int estimator_calls_ = 0;
   std::function<void()> hook_;
+  ControlInfo info_;
+  bool record_faults_ = true;
 };
 
 }  // namespace shelfplan

@@ -175,7 +175,12 @@ struct World::Impl {
   void build(const WorldState& s) {
     teardown();
     install_material_callbacks();
-    config = std::make_unique<btDefaultCollisionConfiguration>();
+    // Small pools: the default 4096 manifolds and algorithms cost ~7 MB of memset per build
+    // (every restore rebuilds); a full pool falls back to the heap, so results do not change.
+    btDefaultCollisionConstructionInfo pools;
+    pools.m_defaultMaxPersistentManifoldPoolSize = 256;
+    pools.m_defaultMaxCollisionAlgorithmPoolSize = 256;
+    config = std::make_unique<btDefaultCollisionConfiguration>(pools);
     dispatcher = std::make_unique<btCollisionDispatcher>(config.get());
     broadphase = std::make_unique<btDbvtBroadphase>();
     solver = std::make_unique<btMultiBodyConstraintSolver>();
@@ -407,9 +412,12 @@ struct World::Impl {
             cs.robot_shelf_force = std::max(cs.robot_shelf_force, fn);
             cs.robot_shelf_depth = std::max(cs.robot_shelf_depth, depth);
           } else if (ko == kObject) {
-            if (is_gripper(kr))
+            if (is_gripper(kr)) {
               cs.hand_object_force += fn;
-            else
+              // Where the hand touches, on the object's surface.
+              cs.hand_object_point +=
+                  fn * eig(robot_is_0 ? pt.getPositionWorldOnB() : pt.getPositionWorldOnA());
+            } else
               cs.arm_object_force += fn;
             if (kr == kLeftFinger) cs.left_finger_object_force += fn;
             if (kr == kRightFinger) cs.right_finger_object_force += fn;
@@ -425,6 +433,7 @@ struct World::Impl {
         }
       }
     }
+    if (cs.hand_object_force > 0) cs.hand_object_point /= cs.hand_object_force;
     const Eigen::Matrix3d Rt = T_tcp.linear().transpose();
     ft_raw.head<3>() = Rt * f;
     ft_raw.tail<3>() = Rt * m;

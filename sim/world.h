@@ -71,6 +71,8 @@ struct ContactSummary {
   double robot_shelf_depth = 0;  // deepest penetration robot-shelf (m, >= 0)
   std::string robot_shelf_link;  // which link (for messages)
   double hand_object_force = 0;  // total normal force between hand/fingers and the object
+  // Normal-force-weighted mean of those contacts' points on the object (world; 0 when none).
+  Eigen::Vector3d hand_object_point = Eigen::Vector3d::Zero();
   double left_finger_object_force = 0, right_finger_object_force = 0;
   double arm_object_force = 0;    // object touched by a link other than hand/fingers
   double object_shelf_force = 0;  // total normal force object-shelf

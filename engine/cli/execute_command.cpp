@@ -51,7 +51,8 @@ class ExecuteCommand : public Command {
     options.pose_noise_rotation = noise_r_;
     options.noise_seed = common.seed_given ? common.seed : task.seed;
     options.synthesis_period = period_;
-    options.log_period = log_.empty() && png_.empty() ? 0 : 10;  // frames are drawn from the log
+    // --log records every step (the HFVC command and wrenches per step); frames need every 10th.
+    options.log_period = !log_.empty() ? 1 : png_.empty() ? 0 : 10;
     World world(spec);
     ExecutionLog log;
     Outcome out;
@@ -88,8 +89,11 @@ class ExecuteCommand : public Command {
     std::printf("start          %s\n", format_pose(out.start_pose).c_str());
     std::printf("subgoal        %s\n", format_pose(out.subgoal).c_str());
     std::printf("reached        %s\n", format_pose(out.reached_pose).c_str());
-    std::printf("ADD            %.4f m   up axis %.1f deg\n", out.add_to_subgoal,
-                out.up_axis_angle * 180 / M_PI);
+    std::printf("ADD            %.4f m to the subgoal (start: %.4f m)   up axis %.1f deg\n",
+                out.add_to_subgoal, out.add_start_to_subgoal, out.up_axis_angle * 180 / M_PI);
+    std::printf("read at rest   after %.2f s%s (object %.1f mm/s, %.1f deg/s)\n", out.settle_time_s,
+                out.settle_capped ? ", CAP REACHED: still moving" : "", 1e3 * out.final_speed,
+                out.final_angular_speed * 180 / M_PI);
     std::string faults;
     nlohmann::json jf = nlohmann::json::array();
     for (Fault f : out.faults) {
@@ -123,6 +127,13 @@ class ExecuteCommand : public Command {
                           {"start_pose", pose_to_json(out.start_pose)},
                           {"subgoal", pose_to_json(out.subgoal)},
                           {"add_to_subgoal_m", out.add_to_subgoal},
+                          {"add_start_to_subgoal_m", out.add_start_to_subgoal},
+                          {"settle_time_s", out.settle_time_s},
+                          {"settle_capped", out.settle_capped},
+                          {"final_speed_m_s", out.final_speed},
+                          {"final_angular_speed_rad_s", out.final_angular_speed},
+                          {"contact_time_s", out.contact_time_s},
+                          {"established_time_s", out.established_time_s},
                           {"up_axis_angle_rad", out.up_axis_angle},
                           {"faults", jf},
                           {"sim_time_s", out.sim_time_s},
@@ -140,9 +151,9 @@ class ExecuteCommand : public Command {
  private:
   void check_index(size_t count) const {
     if (index_ < 0 || index_ >= static_cast<int>(count))
-      throw InputError(params_, 0, 0, "--param",
-                       "index out of range (the file has " + std::to_string(count) +
-                           " parameters)");
+      throw InputError(
+          params_, 0, 0, "--param",
+          "index out of range (the file has " + std::to_string(count) + " parameters)");
   }
 
   std::string path_, skill_, params_, log_, png_;

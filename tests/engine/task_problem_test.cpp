@@ -16,7 +16,7 @@ shelf:
   type: full
   inner_size: [0.40, 0.60, 0.35]
   wall_thickness: 0.02
-  friction: 0.5
+  friction: 0.6
 object:
   catalogue: gelatin_box
   friction: 0.6
@@ -62,6 +62,19 @@ std::string mutate(const std::string& from, const std::string& to) {
   return s.replace(at, from.size(), to);
 }
 
+TEST(TaskProblem, ShelfFrictionIsTheObjectShelfFriction) {
+  // Given once, on the shelf or on the object, it is the one object-shelf coefficient.
+  std::string only_shelf = mutate("gelatin_box\n  friction: 0.6\n", "gelatin_box\n");
+  only_shelf.replace(only_shelf.find("friction: 0.6"), 13, "friction: 0.2");
+  const TaskProblem a = parse_task_problem(only_shelf, "a.yaml");
+  EXPECT_DOUBLE_EQ(a.object.friction, 0.2);
+  EXPECT_DOUBLE_EQ(a.shelf.friction, 0.2);
+  const TaskProblem b = parse_task_problem(mutate("  friction: 0.6\nobject", "object"), "b.yaml");
+  EXPECT_DOUBLE_EQ(b.shelf.friction, 0.6);
+  EXPECT_DOUBLE_EQ(b.object.friction, 0.6);
+}
+
+
 struct BadCase {
   const char* label;
   std::string text;
@@ -96,21 +109,24 @@ INSTANTIATE_TEST_SUITE_P(
     Kinds, MalformedTaskFile,
     ::testing::Values(
         BadCase{"unknown_top_key", std::string(kValid) + "colour: red\n", "colour", "unknown key", 17},
-        BadCase{"unknown_nested_key", mutate("  friction: 0.5", "  frction: 0.5"), "shelf.frction",
+        BadCase{"unknown_nested_key", mutate("  friction: 0.6", "  frction: 0.6"), "shelf.frction",
                 "unknown key", 6},
         BadCase{"missing_goal", mutate("goal:\n  position: [0.0, 0.0]\n  stable_pose: x-\n", ""),
                 "goal", "missing required field", 0},
         BadCase{"missing_position", mutate("  position: [0.0, 0.0]\n", ""), "goal.position",
                 "missing required field", 0},
-        BadCase{"wrong_type_number", mutate("friction: 0.5", "friction: slippery"),
+        BadCase{"wrong_type_number", mutate("friction: 0.6", "friction: slippery"),
                 "shelf.friction", "must be a number", 6},
         BadCase{"wrong_type_map", mutate("object:\n  catalogue: gelatin_box\n  friction: 0.6\n",
                                          "object: gelatin_box\n"),
                 "object", "must be a mapping", 7},
         BadCase{"negative_size", mutate("[0.40, 0.60, 0.35]", "[0.40, -0.60, 0.35]"),
                 "shelf.inner_size[1]", "out of range", 4},
-        BadCase{"negative_friction", mutate("friction: 0.6", "friction: -0.1"), "object.friction",
+        BadCase{"negative_friction", mutate("gelatin_box\n  friction: 0.6", "gelatin_box\n  friction: -0.1"), "object.friction",
                 "out of range", 9},
+        BadCase{"friction_disagrees",
+                mutate("gelatin_box\n  friction: 0.6", "gelatin_box\n  friction: 0.4"),
+                "object.friction", "one coefficient", 9},
         BadCase{"wrong_vector_length", mutate("[0.05, 0.285]", "[0.05, 0.285, 0.0]"),
                 "start.position", "must have 2 numbers", 11},
         BadCase{"unknown_catalogue", mutate("gelatin_box", "gelatine_box"), "object.catalogue",
@@ -135,7 +151,7 @@ INSTANTIATE_TEST_SUITE_P(
                 mutate("  catalogue: gelatin_box\n",
                        "  catalogue: gelatin_box\n  primitive: {type: cuboid, size: [0.1, 0.1, 0.1]}\n"),
                 "object", "exactly one of", 8},
-        BadCase{"not_finite", mutate("friction: 0.5", "friction: .nan"), "shelf.friction",
+        BadCase{"not_finite", mutate("friction: 0.6", "friction: .nan"), "shelf.friction",
                 "finite", 6},
         BadCase{"integer_expected", std::string(kValid) + "planner:\n  max_depth: 2.5\n",
                 "planner.max_depth", "integer", 18},

@@ -59,8 +59,10 @@ TEST(HfvcSkill, ACallersPoseEstimatorIsUsedAtItsPeriod) {
 }
 
 TEST(HfvcSkill, TopContactSlideDragsABoxAlongTheWall) {
-  // problems/tasks/demo.yaml: a gelatin box standing 1 mm from the left wall, yaw 90 deg; its
-  // parameter "top-slide-to-the-front" presses on the top face and drags it 5 cm to the front.
+  // problems/tasks/demo.yaml's gelatin box, yaw 90 deg, but 1 cm from the left wall (at the
+  // task's 1 mm the fingertips' touching edge cannot reach the top face's centre line without
+  // the tilted tip face entering the wall: no approach); its parameter
+  // "top-slide-to-the-front" presses on the top face and drags it 5 cm to the front.
   WorldSpec spec = standard_world_spec();
   const auto gelatin = find_catalogue_entry("gelatin_box");
   ASSERT_TRUE(gelatin.has_value());
@@ -70,7 +72,7 @@ TEST(HfvcSkill, TopContactSlideDragsABoxAlongTheWall) {
   spec.object.friction = 0.6;
   spec.object_pose.linear() =
       Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  spec.object_pose.translation() << 0.05, 0.285, 0.0365;
+  spec.object_pose.translation() << 0.05, 0.276, 0.0365;
   const std::vector<HfvcParameter> params = load_hfvc_parameters(
       std::string(SHELFPLAN_SOURCE_DIR) + "/problems/execute/demo_hfvc.yaml", spec.object_pose);
   const auto it = std::find_if(params.begin(), params.end(), [](const HfvcParameter& p) {

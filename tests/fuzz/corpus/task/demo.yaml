@@ -5,11 +5,10 @@ shelf:
   type: full                      # back, left, right and top walls; open front
   inner_size: [0.40, 0.60, 0.35]  # depth (x), width (y), height (z) of the free space, m
   wall_thickness: 0.02            # m
-  friction: 0.5                   # Coulomb coefficient of the shelf surfaces
+  friction: 0.6                   # object-shelf Coulomb coefficient (the one Bullet uses)
 object:
   catalogue: gelatin_box          # YCB object (see problems/README.md for the list)
   scale: [1.0, 1.0, 1.0]          # per-axis scale of the catalogue primitive
-  friction: 0.6                   # object-shelf friction
 start:
   position: [0.05, 0.285]         # x, y on the floor (m): 1 mm from the left wall
   yaw_deg: 90

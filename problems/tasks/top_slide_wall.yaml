@@ -1,0 +1,27 @@
+# The gelatin box of demo.yaml 1 cm (not 1 mm) from the left wall: there the top-contact slide
+# of problems/execute/demo_hfvc.yaml (parameter 1) has an approach (docs/sim.md). Schema: problems/README.md.
+name: gelatin-box-top-slide-along-the-wall
+shelf:
+  type: full                      # back, left, right and top walls; open front
+  inner_size: [0.40, 0.60, 0.35]  # depth (x), width (y), height (z) of the free space, m
+  wall_thickness: 0.02            # m
+  friction: 0.6                   # object-shelf Coulomb coefficient (the one Bullet uses)
+object:
+  catalogue: gelatin_box          # YCB object (see problems/README.md for the list)
+  scale: [1.0, 1.0, 1.0]          # per-axis scale of the catalogue primitive
+start:
+  position: [0.05, 0.276]         # x, y on the floor (m): 1 cm from the left wall
+  yaw_deg: 90
+  stable_pose: z-                 # which face rests on the floor
+goal:
+  position: [0.0, 0.0]
+  yaw_deg: 0
+  stable_pose: x-
+planner:
+  max_depth: 3
+  max_expansions: 10
+  budget_s: 30
+  goal_position_tolerance: 0.015     # m
+  goal_rotation_tolerance_deg: 10
+solver: ipopt
+seed: 1

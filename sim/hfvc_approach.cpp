@@ -1,0 +1,195 @@
+#include "sim/hfvc_approach.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+
+#include "sim/hfvc_skill.h"
+#include "sim/ik.h"
+#include "sim/panda.h"
+
+namespace shelfplan {
+namespace {
+
+struct Candidate {
+  Eigen::Vector3d axis;  // world, TCP z
+  double tilt = 0, roll = 0;
+};
+
+// Hand axes for a contact with outward normal n (world): straight along -n, then tilted
+// towards the inside of the shelf (+x) and downwards, then sideways (either way, so the wrist
+// can lean away from a side wall the object stands next to), up to max_tilt; four rolls each.
+std::vector<Candidate> candidate_axes(const Eigen::Vector3d& n, double max_tilt) {
+  const Eigen::Vector3d a = -n.normalized();
+  std::vector<std::pair<Eigen::Vector3d, double>> dirs{{a, 0.0}};
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(),
+                        z = Eigen::Vector3d::UnitZ();
+  // Sideways tilts only after all the others: they put the arm across the shelf, which a
+  // pose in the open middle does not need.
+  for (const std::vector<Eigen::Vector3d>& group :
+       {std::vector<Eigen::Vector3d>{-z, x}, std::vector<Eigen::Vector3d>{y, -y}}) {
+    for (const double deg : {20.0, 40.0, 60.0}) {
+      const double t = deg * M_PI / 180;  // exact: 60° must pass a 60° max_tilt
+      if (t > max_tilt + 1e-9) break;
+      for (const Eigen::Vector3d& u : group) {
+        Eigen::Vector3d w = u - u.dot(a) * a;
+        if (w.norm() < 1e-6) continue;
+        w.normalize();
+        dirs.emplace_back(std::cos(t) * a + std::sin(t) * w, t);
+      }
+    }
+  }
+  std::vector<Candidate> out;
+  for (const auto& [d, t] : dirs) {
+    if (d.z() > 0.5 || d.x() < -0.5) continue;  // from below or from behind the shelf's back
+    for (int roll = 0; roll < 4; ++roll) out.push_back({d, t, roll * M_PI / 2});
+  }
+  return out;
+}
+
+// The object pose a fraction s of the way from T0 to T1 (centroid straight, rotation slerped).
+Pose interpolate(const Pose& T0, const Pose& T1, double s) {
+  const Eigen::Quaterniond r0(T0.linear()), r1(T1.linear());
+  return make_pose(T0.translation() + s * (T1.translation() - T0.translation()),
+                   r0.slerp(s, r1).toRotationMatrix());
+}
+
+}  // namespace
+
+Eigen::Vector3d fingertip_touch_point(const Eigen::Vector3d& n, double opening) {
+  // Outer corners of the two fingertips (the inner ones never go deeper along a direction).
+  const double hx = 0.5 * panda::kFingerWidth, hy = opening + panda::kFingerThickness;
+  const std::vector<Eigen::Vector3d> corners{
+      {hx, hy, 0}, {-hx, hy, 0}, {hx, -hy, 0}, {-hx, -hy, 0}};
+  double best = 1e9;
+  for (const Eigen::Vector3d& c : corners) best = std::min(best, n.dot(c));
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int k = 0;
+  for (const Eigen::Vector3d& c : corners)
+    if (n.dot(c) < best + 1e-4) {
+      sum += c;
+      ++k;
+    }
+  return sum / k;
+}
+
+HfvcApproachPlanner::HfvcApproachPlanner(const PlanningScene& scene, const SkillOptions& options)
+    : scene_(scene),
+      options_(options),
+      checker_(std::make_unique<CollisionChecker>(*scene.model, scene.robot_base, scene.shelf,
+                                                  scene.object, scene.object_pose)) {}
+
+HfvcApproachPlanner::~HfvcApproachPlanner() = default;
+
+HfvcApproach HfvcApproachPlanner::plan(const HfvcParameter& p) const {
+  const SkillOptions& o = options_;
+  const CollisionChecker& checker = *checker_;
+  const Pose& T_O = scene_.object_pose;
+  const Eigen::Vector3d c_w = T_O * p.contact_point;
+  const Eigen::Vector3d n_w = (T_O.linear() * p.contact_normal).normalized();
+  const double fingers = scene_.q.size() > panda::kFingerDof0 ? scene_.q[panda::kFingerDof0] : 0.0;
+  const Pose carry = p.subgoal * T_O.inverse();  // world motion of the object (and the hand)
+  const double m = o.collision_margin;
+
+  HfvcApproach best;
+  const std::vector<Candidate> cands = candidate_axes(n_w, o.max_approach_tilt);
+  best.candidates = static_cast<int>(cands.size());
+  std::string last = "no candidate hand axis";
+  for (size_t i = 0; i < cands.size(); ++i) {
+    const Candidate& cd = cands[i];
+    const Eigen::Matrix3d R = frame_from_z(cd.axis, cd.roll);
+    const Eigen::Vector3d touch = fingertip_touch_point(R.transpose() * n_w, fingers);
+    const Pose contact = make_pose(c_w - R * touch, R);
+    const Pose pre = make_pose(contact.translation() + o.precontact_offset * n_w, R);
+    // 1-2: the gripper alone, no IK.
+    const char* stage = "hand at the pre-contact pose";
+    CollisionReport r = checker.check_gripper(pre, fingers, m, true);
+    // At the contact and while carried, the fingertips are where the contact is (a low front
+    // contact is 1 cm above the floor, a top contact next to a wall): they must not penetrate,
+    // the palm keeps the margins.
+    if (!r.collides) {
+      stage = "hand at the contact";
+      r = checker.check_gripper(contact, fingers, m, false, 0.0);
+    }
+    if (!r.collides) stage = "hand carried to the subgoal";
+    for (int k = 1; k <= o.follow_samples && !r.collides; ++k) {
+      const double s = static_cast<double>(k) / o.follow_samples;
+      const Pose T = interpolate(T_O, p.subgoal, s) * T_O.inverse() * contact;
+      r = checker.check_gripper(T, fingers, o.follow_margin, false, 0.0);
+    }
+    char what[64];
+    std::snprintf(what, sizeof what, "tilt %.0f roll %.0f: ", cd.tilt * 180 / M_PI,
+                  cd.roll * 180 / M_PI);
+    if (r.collides) {
+      last = std::string(stage) + ": " + r.robot_link + " hits " + r.other;
+      best.rejections.push_back(what + last);
+      continue;
+    }
+    ++best.candidates_ik;
+    // 3: the arm, for the whole motion, from the IK branch of the pre-contact pose.
+    const Pose goal_tcp = carry * contact;
+    Eigen::VectorXd q_end;
+    std::string follow_why;
+    // The arm and palm clear of the shelf (the fingers were checked above, on the hand poses).
+    const ConfigurationFilter shelf_free = [&](const Eigen::VectorXd& q) {
+      return !checker.check(q, m, false, false).collides;
+    };
+    const ConfigurationFilter whole_motion = [&](const Eigen::VectorXd& q_pre) {
+      std::vector<Eigen::VectorXd> in, along;
+      if (!ik_line(scene_, o.ik, o.max_joint_jump, q_pre, pre, contact, shelf_free, &in,
+                   &follow_why))
+        return false;
+      // Sample the carried motion at the interpolated object poses (a line in TCP space would
+      // not follow a rotation about the object's centroid).
+      Eigen::VectorXd q = in.back();
+      const int n = std::max(1, static_cast<int>(std::ceil(std::max(
+                                    (goal_tcp.translation() - contact.translation()).norm() / 0.01,
+                                    rotation_angle(carry.linear()) / 0.05))));
+      for (int k = 1; k <= n; ++k) {
+        const Pose Tk =
+            interpolate(T_O, p.subgoal, static_cast<double>(k) / n) * T_O.inverse() * contact;
+        std::vector<Eigen::VectorXd> seg;
+        const Pose Tprev =
+            interpolate(T_O, p.subgoal, static_cast<double>(k - 1) / n) * T_O.inverse() * contact;
+        if (!ik_line(scene_, o.ik, o.max_joint_jump, q, Tprev, Tk, shelf_free, &seg, &follow_why))
+          return false;
+        q = seg.back();
+      }
+      q_end = q;
+      return true;
+    };
+    std::string why;
+    const auto plan =
+        plan_tcp_approach(scene_, checker, {pre}, true, fingers, o, &why, whole_motion);
+    if (!plan) {
+      last = why + (follow_why.empty() ? "" : " (motion to the subgoal: " + follow_why + ")");
+      best.rejections.push_back(what + last);
+      continue;
+    }
+    best.feasible = true;
+    best.plan = *plan;
+    best.precontact_tcp = pre;
+    best.contact_tcp = contact;
+    best.subgoal_tcp = goal_tcp;
+    best.touch_point_tcp = touch;
+    best.q_precontact = plan->line.back();
+    best.q_subgoal = q_end;
+    best.tilt = cd.tilt;
+    best.roll = cd.roll;
+    best.candidate = static_cast<int>(i);
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "candidate %zu of %zu: tilt %.0f deg, roll %.0f deg", i,
+                  cands.size(), cd.tilt * 180 / M_PI, cd.roll * 180 / M_PI);
+    best.message = buf;
+    return best;
+  }
+  best.message = last;
+  return best;
+}
+
+HfvcApproach plan_hfvc_approach(const PlanningScene& scene, const HfvcParameter& parameter,
+                                const SkillOptions& options) {
+  return HfvcApproachPlanner(scene, options).plan(parameter);
+}
+
+}  // namespace shelfplan
