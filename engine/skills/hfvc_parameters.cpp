@@ -10,8 +10,11 @@ void add_hfvc_parameters(const SkillContext& ctx, const ParameterOptions& o,
                          const PrimitiveData& data, ReachChecker& reach, ParameterSet* set) {
   // Subgoals.
   int duplicates = 0;
-  const std::vector<PoseCandidate> candidates =
+  std::vector<PoseCandidate> candidates =
       hfvc_subgoal_candidates(ctx.primitive, ctx.object_pose, o.hfvc, &duplicates);
+  for (size_t k = 0; k < o.hfvc.extra_subgoals.size(); ++k)
+    candidates.push_back({o.hfvc.extra_subgoals[k], "extra" + std::to_string(k),
+                          changes_stable_pose(ctx.object_pose, o.hfvc.extra_subgoals[k], o.types)});
   set->hfvc_subgoal_candidates += static_cast<int>(candidates.size()) + duplicates;
   if (duplicates) set->filtered[FilterReason::kSubgoalSymmetricDuplicate] += duplicates;
   std::vector<int> kept;  // indices into set->subgoals

@@ -126,6 +126,10 @@ struct HfvcGenerationOptions {
   double wall_snap = 0.005;  // m
   // Planar rotations of an upright cylinder change nothing the robot can see: dropped.
   bool drop_symmetric_duplicates = true;
+  // Extra subgoals (world poses) the caller wants, e.g. the task goal when it is one step away:
+  // fitted into the shelf and combined with the kept contacts like the generated ones, labelled
+  // "extra0", "extra1", ...
+  std::vector<Pose> extra_subgoals;
 };
 
 struct PickPlaceGenerationOptions {

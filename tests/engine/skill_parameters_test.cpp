@@ -66,7 +66,7 @@ void expect_subgoals_free(const SkillContext& c, const ParameterSet& s) {
 
 void expect_counts_consistent(const ParameterSet& s) {
   EXPECT_EQ(s.count(SkillKind::kHfvc), s.hfvc_subgoals_kept * s.contacts_kept -
-                                          filtered(s, FilterReason::kCarriedHandCollides));
+                                           filtered(s, FilterReason::kCarriedHandCollides));
   EXPECT_EQ(s.hfvc_subgoal_candidates, s.hfvc_subgoals_kept + filtered_unit(s, "subgoal"));
   EXPECT_EQ(s.contact_candidates, s.contacts_kept + filtered_unit(s, "contact"));
   EXPECT_EQ(s.grasp_candidates, s.grasps_kept + filtered_unit(s, "grasp"));
@@ -327,6 +327,30 @@ TEST(SkillParameters, CarriedHandMustStayOutOfTheShelf) {
   EXPECT_EQ(all.count(SkillKind::kHfvc), all.hfvc_subgoals_kept * all.contacts_kept);
   EXPECT_EQ(all.count(SkillKind::kHfvc),
             s.count(SkillKind::kHfvc) + filtered(s, FilterReason::kCarriedHandCollides));
+}
+
+TEST(SkillParameters, ExtraSubgoalsAndPlacementsGoThroughTheSameFilters) {
+  const SkillContext c = context(Primitive::cuboid(0.05, 0.07, 0.09), yawed(-0.05, 0.0, 0.045));
+  ParameterOptions o;
+  const Pose goal = yawed(0.0, 0.05, 0.045, 20);
+  const Pose in_wall = yawed(0.0, c.shelf.width() / 2, 0.045);  // half inside the left wall
+  o.hfvc.extra_subgoals = {goal, in_wall};
+  o.pick_place.extra_placements = {goal};
+  const ParameterSet s = generate_parameters(c, o);
+  EXPECT_EQ(s.hfvc_subgoal_candidates, 18);
+  const std::set<std::string> labels = subgoal_labels(s, SkillKind::kHfvc);
+  EXPECT_TRUE(labels.count("extra0"));
+  EXPECT_FALSE(labels.count("extra1"));  // 3.5 cm inside the wall: more than wall_snap
+  int to_goal = 0, placed_at_goal = 0;
+  for (const SkillParameter& p : s.parameters) {
+    if (!p.subgoal.translation().isApprox(goal.translation(), 1e-9)) continue;
+    to_goal += p.kind == SkillKind::kHfvc;
+    placed_at_goal += p.kind == SkillKind::kPickPlace;
+    EXPECT_TRUE(p.subgoal.linear().isApprox(goal.linear(), 1e-12));
+  }
+  EXPECT_GT(to_goal, 0);
+  EXPECT_GT(placed_at_goal, 0);
+  expect_counts_consistent(s);
 }
 
 TEST(SkillParameters, Deterministic) {
