@@ -65,7 +65,8 @@ void expect_subgoals_free(const SkillContext& c, const ParameterSet& s) {
 }
 
 void expect_counts_consistent(const ParameterSet& s) {
-  EXPECT_EQ(s.count(SkillKind::kHfvc), s.hfvc_subgoals_kept * s.contacts_kept);
+  EXPECT_EQ(s.count(SkillKind::kHfvc), s.hfvc_subgoals_kept * s.contacts_kept -
+                                           filtered(s, FilterReason::kCarriedHandCollides));
   EXPECT_EQ(s.hfvc_subgoal_candidates, s.hfvc_subgoals_kept + filtered_unit(s, "subgoal"));
   EXPECT_EQ(s.contact_candidates, s.contacts_kept + filtered_unit(s, "contact"));
   EXPECT_EQ(s.grasp_candidates, s.grasps_kept + filtered_unit(s, "grasp"));
@@ -301,6 +302,55 @@ TEST(SkillParameterTypes, HandBuiltCases) {
     }
   }
   EXPECT_GE(checked, 2);
+}
+
+// Toppling a box towards the opening while pushing its front face would carry the hand under
+// the object, into the floor: such pairs are dropped, while the same contact's slides stay.
+TEST(SkillParameters, CarriedHandMustStayOutOfTheShelf) {
+  const Primitive box = Primitive::cuboid(0.04, 0.09, 0.14);
+  const SkillContext c = context(box, yawed(0.0, 0.05, 0.07));
+  ParameterOptions o;
+  o.skills = SkillSelection::kHfvc;
+  const ParameterSet s = generate_parameters(c, o);
+  const std::vector<SurfacePoint> grid = contact_grid(box);
+  int front_slides = 0;
+  for (const SkillParameter& p : s.parameters) {
+    const std::string& face = grid[static_cast<size_t>(p.contact_index)].face;
+    const std::string& sg = s.subgoals[static_cast<size_t>(p.subgoal_index)].label;
+    EXPECT_FALSE(face == "x-" && sg == "topple-x") << p.label;
+    front_slides += face == "x-" && (sg == "+y" || sg == "-y");
+  }
+  EXPECT_GT(front_slides, 0);
+  EXPECT_GT(filtered(s, FilterReason::kCarriedHandCollides), 0);
+  o.reach.max_carried_poses = 0;  // off: every pair of kept subgoal and contact
+  const ParameterSet all = generate_parameters(c, o);
+  EXPECT_EQ(all.count(SkillKind::kHfvc), all.hfvc_subgoals_kept * all.contacts_kept);
+  EXPECT_EQ(all.count(SkillKind::kHfvc),
+            s.count(SkillKind::kHfvc) + filtered(s, FilterReason::kCarriedHandCollides));
+}
+
+TEST(SkillParameters, ExtraSubgoalsAndPlacementsGoThroughTheSameFilters) {
+  const SkillContext c = context(Primitive::cuboid(0.05, 0.07, 0.09), yawed(-0.05, 0.0, 0.045));
+  ParameterOptions o;
+  const Pose goal = yawed(0.0, 0.05, 0.045, 20);
+  const Pose in_wall = yawed(0.0, c.shelf.width() / 2, 0.045);  // half inside the left wall
+  o.hfvc.extra_subgoals = {goal, in_wall};
+  o.pick_place.extra_placements = {goal};
+  const ParameterSet s = generate_parameters(c, o);
+  EXPECT_EQ(s.hfvc_subgoal_candidates, 18);
+  const std::set<std::string> labels = subgoal_labels(s, SkillKind::kHfvc);
+  EXPECT_TRUE(labels.count("extra0"));
+  EXPECT_FALSE(labels.count("extra1"));  // 3.5 cm inside the wall: more than wall_snap
+  int to_goal = 0, placed_at_goal = 0;
+  for (const SkillParameter& p : s.parameters) {
+    if (!p.subgoal.translation().isApprox(goal.translation(), 1e-9)) continue;
+    to_goal += p.kind == SkillKind::kHfvc;
+    placed_at_goal += p.kind == SkillKind::kPickPlace;
+    EXPECT_TRUE(p.subgoal.linear().isApprox(goal.linear(), 1e-12));
+  }
+  EXPECT_GT(to_goal, 0);
+  EXPECT_GT(placed_at_goal, 0);
+  expect_counts_consistent(s);
 }
 
 TEST(SkillParameters, Deterministic) {
