@@ -12,6 +12,7 @@
 #include "engine/task_world.h"
 #include "geometry/collision.h"
 #include "geometry/contact_grid.h"
+#include "geometry/input_error.h"
 #include "geometry/scene.h"
 #include "sim/skill_parameters.h"
 
@@ -415,6 +416,38 @@ TEST(SkillParameters, ParameterFileRoundTripRebasesOntoTheSimulatedFrame) {
                       .isApprox(c.object_pose * p.pick_place.grasp->object_T_tcp, 1e-9));
       EXPECT_TRUE(g.pick_place.placement.isApprox(r.pick_place.placement, 1e-9));
       EXPECT_NEAR(g.pick_place.grasp->width, p.pick_place.grasp->width, 1e-12);
+    }
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(SkillParameters, ParameterFileErrorsNameFileLineAndField) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "shelfplan_params_bad.json").string();
+  const std::string pose = R"({"position": [0, 0, 0.04], "quaternion": [1, 0, 0, 0]})";
+  const std::string head = R"({"format": "shelfplan-parameters", "version": 1,
+ "perceived": {"pose": )" + pose +
+                           R"(},
+ "parameters": [
+  {"index": 0, "skill": "hfvc", "type": "top_slide", "subgoal": )" +
+                           pose;
+  struct Case {
+    std::string record, field;
+  };
+  for (const Case& k :
+       {Case{R"(, "contact": {"point": [0, 0, 0.04], "normal": [0, 0, 0]}})",
+             "parameters[0].contact.normal"},
+        Case{R"(, "contact": {"point": [0, 0, 0.04]}})", "parameters[0].contact.normal"},
+        Case{R"(, "contact": {"point": [0, 0, 0.04], "normal": [0, 0, 1], "x": 1}})",
+             "parameters[0].contact.x"}}) {
+    std::ofstream(path) << head << k.record << "]}\n";
+    try {
+      load_generated_parameters(path, Pose::Identity());
+      ADD_FAILURE() << "accepted " << k.record;
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(path + ":"), std::string::npos) << m;
+      EXPECT_NE(m.find(k.field), std::string::npos) << m;
     }
   }
   std::filesystem::remove(path);
