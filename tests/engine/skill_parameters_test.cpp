@@ -12,6 +12,7 @@
 #include "engine/task_world.h"
 #include "geometry/collision.h"
 #include "geometry/contact_grid.h"
+#include "geometry/input_error.h"
 #include "geometry/scene.h"
 #include "sim/skill_parameters.h"
 
@@ -66,7 +67,7 @@ void expect_subgoals_free(const SkillContext& c, const ParameterSet& s) {
 
 void expect_counts_consistent(const ParameterSet& s) {
   EXPECT_EQ(s.count(SkillKind::kHfvc), s.hfvc_subgoals_kept * s.contacts_kept -
-                                          filtered(s, FilterReason::kCarriedHandCollides));
+                                           filtered(s, FilterReason::kCarriedHandCollides));
   EXPECT_EQ(s.hfvc_subgoal_candidates, s.hfvc_subgoals_kept + filtered_unit(s, "subgoal"));
   EXPECT_EQ(s.contact_candidates, s.contacts_kept + filtered_unit(s, "contact"));
   EXPECT_EQ(s.grasp_candidates, s.grasps_kept + filtered_unit(s, "grasp"));
@@ -329,6 +330,30 @@ TEST(SkillParameters, CarriedHandMustStayOutOfTheShelf) {
             s.count(SkillKind::kHfvc) + filtered(s, FilterReason::kCarriedHandCollides));
 }
 
+TEST(SkillParameters, ExtraSubgoalsAndPlacementsGoThroughTheSameFilters) {
+  const SkillContext c = context(Primitive::cuboid(0.05, 0.07, 0.09), yawed(-0.05, 0.0, 0.045));
+  ParameterOptions o;
+  const Pose goal = yawed(0.0, 0.05, 0.045, 20);
+  const Pose in_wall = yawed(0.0, c.shelf.width() / 2, 0.045);  // half inside the left wall
+  o.hfvc.extra_subgoals = {goal, in_wall};
+  o.pick_place.extra_placements = {goal};
+  const ParameterSet s = generate_parameters(c, o);
+  EXPECT_EQ(s.hfvc_subgoal_candidates, 18);
+  const std::set<std::string> labels = subgoal_labels(s, SkillKind::kHfvc);
+  EXPECT_TRUE(labels.count("extra0"));
+  EXPECT_FALSE(labels.count("extra1"));  // 3.5 cm inside the wall: more than wall_snap
+  int to_goal = 0, placed_at_goal = 0;
+  for (const SkillParameter& p : s.parameters) {
+    if (!p.subgoal.translation().isApprox(goal.translation(), 1e-9)) continue;
+    to_goal += p.kind == SkillKind::kHfvc;
+    placed_at_goal += p.kind == SkillKind::kPickPlace;
+    EXPECT_TRUE(p.subgoal.linear().isApprox(goal.linear(), 1e-12));
+  }
+  EXPECT_GT(to_goal, 0);
+  EXPECT_GT(placed_at_goal, 0);
+  expect_counts_consistent(s);
+}
+
 TEST(SkillParameters, Deterministic) {
   const SkillContext c = box_at_back_wall();
   const ParameterSet a = generate_parameters(c, {});
@@ -391,6 +416,38 @@ TEST(SkillParameters, ParameterFileRoundTripRebasesOntoTheSimulatedFrame) {
                       .isApprox(c.object_pose * p.pick_place.grasp->object_T_tcp, 1e-9));
       EXPECT_TRUE(g.pick_place.placement.isApprox(r.pick_place.placement, 1e-9));
       EXPECT_NEAR(g.pick_place.grasp->width, p.pick_place.grasp->width, 1e-12);
+    }
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(SkillParameters, ParameterFileErrorsNameFileLineAndField) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "shelfplan_params_bad.json").string();
+  const std::string pose = R"({"position": [0, 0, 0.04], "quaternion": [1, 0, 0, 0]})";
+  const std::string head = R"({"format": "shelfplan-parameters", "version": 1,
+ "perceived": {"pose": )" + pose +
+                           R"(},
+ "parameters": [
+  {"index": 0, "skill": "hfvc", "type": "top_slide", "subgoal": )" +
+                           pose;
+  struct Case {
+    std::string record, field;
+  };
+  for (const Case& k :
+       {Case{R"(, "contact": {"point": [0, 0, 0.04], "normal": [0, 0, 0]}})",
+             "parameters[0].contact.normal"},
+        Case{R"(, "contact": {"point": [0, 0, 0.04]}})", "parameters[0].contact.normal"},
+        Case{R"(, "contact": {"point": [0, 0, 0.04], "normal": [0, 0, 1], "x": 1}})",
+             "parameters[0].contact.x"}}) {
+    std::ofstream(path) << head << k.record << "]}\n";
+    try {
+      load_generated_parameters(path, Pose::Identity());
+      ADD_FAILURE() << "accepted " << k.record;
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(path + ":"), std::string::npos) << m;
+      EXPECT_NE(m.find(k.field), std::string::npos) << m;
     }
   }
   std::filesystem::remove(path);
