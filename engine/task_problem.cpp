@@ -46,6 +46,13 @@ TaskProblem from_document(const YamlDocument& doc, const TaskLoadOptions& option
   TaskProblem t;
   t.file = doc.file;
   t.name = root.string_or("name", doc.file);
+  t.description = root.string_or("description", "");
+  if (root.has("tags"))
+    for (const YAML::Node& n : root.sequence("tags")) {
+      if (!n.IsScalar() || n.Scalar().empty())
+        fail_at(n, doc.file, "tags", "each tag must be a non-empty string");
+      t.tags.push_back(n.Scalar());
+    }
   t.shelf = read_shelf(root.map("shelf"));
   t.object = read_object(root.map("object"));
   t.start_placement = read_placement(root.map("start"), t.object.primitive);

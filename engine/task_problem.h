@@ -30,6 +30,8 @@ struct RobotSettings {
 struct TaskProblem {
   std::string file;   // where it was read from
   std::string name;
+  std::string description;        // optional free text
+  std::vector<std::string> tags;  // optional, e.g. the suite's scenario tags ("wall->middle")
   Shelf shelf;
   ObjectSpec object;
   Placement start_placement, goal_placement;

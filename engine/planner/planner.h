@@ -1,0 +1,73 @@
+#pragma once
+// Planners over skill actions (appendix C of the reference). A planner takes a start state, a
+// goal test, a successor function, a scorer and a transition model, and returns a plan with a
+// status and a reason, never an exception. Registry by name (like OMPL's planners): a new
+// planner is one file plus one line in planner.cpp.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/planner/action.h"
+#include "engine/planner/action_generator.h"
+#include "engine/planner/goal_test.h"
+#include "engine/planner/planning_state.h"
+#include "engine/planner/scorer.h"
+#include "engine/planner/transition_model.h"
+
+namespace shelfplan {
+
+struct PlannerOptions {
+  double budget_s = 30;     // wall-clock budget per planning call
+  int max_expansions = 10;  // nodes expanded per call
+  int max_depth = 3;        // actions per plan
+  // Softmax temperature of the per-subgoal pruning: weights exp(p / T). With T = 0.1 a
+  // parameter at p = 0.9 is e^2 = 7.4 times likelier than one at p = 0.7.
+  double softmax_temperature = 0.1;
+  uint64_t seed = 0;
+};
+
+enum class PlanStatus {
+  kFound,            // a path whose last predicted pose passes the goal test
+  kNoPlan,           // the search space was exhausted (no successors / depth limit everywhere)
+  kBudgetExhausted,  // expansions or time used up first; steps = path to the best open node
+  kError,            // the scorer or transition model failed (message says why)
+};
+const char* to_string(PlanStatus s);  // "found", "no_plan", "budget_exhausted", "error"
+
+struct PlannedStep {
+  Action action;
+  double p = 1;                     // predicted precondition probability
+  Pose predicted = Pose::Identity();  // the transition model's pose after the action
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::kNoPlan;
+  std::string message;
+  std::vector<PlannedStep> steps;  // empty when the start already passes the goal test
+  int expansions = 0;
+  long generated = 0;  // actions produced by the successor function
+  long scored = 0;     // actions given to the scorer
+  long kept = 0;       // successors after pruning
+  double best_p = 0;   // largest p among the root's successors
+  double time_s = 0;
+};
+
+struct PlanningProblem {
+  PlanningState start;
+  GoalTest goal;
+  const ActionGenerator* generator = nullptr;
+  Scorer* scorer = nullptr;
+  const TransitionModel* transition = nullptr;
+};
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  virtual std::string name() const = 0;
+  virtual PlanResult plan(const PlanningProblem& problem, const PlannerOptions& options) = 0;
+};
+
+std::unique_ptr<Planner> make_planner(const std::string& name);  // null for unknown names
+std::vector<std::string> planner_names();
+
+}  // namespace shelfplan

@@ -1,0 +1,189 @@
+#include "engine/planner/replanning_loop.h"
+
+#include <chrono>
+#include <cstdio>
+
+#include "engine/planner/goal_frame.h"
+#include "engine/planner/perceive_state.h"
+#include "engine/task_world.h"
+#include "sim/panda.h"
+#include "sim/world.h"
+
+namespace shelfplan {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Only the skills a method allows (e.g. only-pick-place).
+class SkillFilter : public ActionGenerator {
+ public:
+  SkillFilter(const ActionGenerator& inner, const Method& method)
+      : inner_(inner), method_(method) {}
+  std::vector<Action> generate(const PlanningState& state, const Pose& goal) const override {
+    std::vector<Action> all = inner_.generate(state, goal), out;
+    for (Action& a : all)
+      if ((a.kind == SkillKind::kHfvc && method_.hfvc) ||
+          (a.kind == SkillKind::kPickPlace && method_.pick_place))
+        out.push_back(std::move(a));
+    return out;
+  }
+
+ private:
+  const ActionGenerator& inner_;
+  const Method& method_;
+};
+
+std::string fmt(const char* format, double a, double b = 0, double c = 0) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, format, a, b, c);
+  return buf;
+}
+
+}  // namespace
+
+const char* to_string(SolveStatus s) {
+  switch (s) {
+    case SolveStatus::kSolved: return "solved";
+    case SolveStatus::kNotSolved: return "not_solved";
+    case SolveStatus::kSetupError: return "setup_error";
+  }
+  return "?";
+}
+
+Outcome execute_action(World& world, const Action& action, const SkillOptions& options,
+                       ExecutionLog* log) {
+  if (action.kind == SkillKind::kHfvc) return execute_hfvc(world, action.hfvc, options, log);
+  return execute_pick_place(world, action.pick_place, options, {}, log);
+}
+
+SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator,
+                       const SolveOptions& options, const SolveProgress& progress) {
+  const Clock::time_point t0 = Clock::now();
+  auto say = [&](const std::string& s) {
+    if (progress) progress(s);
+  };
+  SolveResult result;
+  const Method* method = find_method(options.method);
+  std::unique_ptr<Planner> planner = make_planner(options.planner);
+  std::string error;
+  ScorerConfig sc;
+  sc.model_path = options.model_path;
+  sc.object = task.object;
+  sc.shelf = task.shelf;
+  sc.robot_base = robot_base_pose(task.robot);
+  sc.skill = options.skill;
+  sc.seed = options.seed;
+  std::unique_ptr<Scorer> scorer;
+  std::unique_ptr<TransitionModel> transition;
+  if (!method) error = "unknown method '" + options.method + "'";
+  else if (!planner) error = "unknown planner '" + options.planner + "'";
+  else if (!(scorer = make_scorer(method->scorer, sc, &error))) {
+  } else {
+    transition = make_transition_model(method->transition, {options.model_path}, &error);
+  }
+  if (!error.empty() || !transition) {
+    result.status = SolveStatus::kSetupError;
+    result.message = error;
+    return result;
+  }
+  const SkillFilter filtered(generator, *method);
+  PlannerOptions po;
+  po.budget_s = task.planner.budget_s;
+  po.max_expansions = task.planner.max_expansions;
+  po.max_depth = task.planner.max_depth;
+  po.softmax_temperature = options.softmax_temperature;
+  GoalTest truth_goal{task.object.primitive, task.goal, task.planner.goal_position_tolerance,
+                      task.planner.goal_rotation_tolerance};
+
+  World world(task_world_spec(task));
+  for (int round = 0;; ++round) {
+    const Pose true_pose = world.object_pose();
+    if (result.plan_length >= options.max_actions) {
+      result.message = "action limit of " + std::to_string(options.max_actions) + " reached";
+      break;
+    }
+    if (seconds_since(t0) > options.time_limit_s) {
+      result.message = fmt("time limit of %.0f s reached", options.time_limit_s);
+      break;
+    }
+    if (!method->replan && round > 0) {
+      result.message = "open-loop plan executed (no-replan)";
+      break;
+    }
+    say("round " + std::to_string(round) + ": perceive");
+    const PerceivedState seen = perceive_state(task, true_pose, options.seed + 7919 * round);
+    if (!seen.ok) {
+      result.message = seen.message;
+      break;
+    }
+    say("  perceive  " + seen.message);
+    const Pose goal = goal_in_perceived_frame(task.object.primitive, task.goal, seen.state.primitive);
+    PlanningProblem problem{seen.state,
+                            GoalTest{seen.state.primitive, goal,
+                                     task.planner.goal_position_tolerance,
+                                     task.planner.goal_rotation_tolerance},
+                            &filtered, scorer.get(), transition.get()};
+    if (problem.goal.reached(seen.state.pose)) {
+      result.message = "the perceived object passes the goal test";
+      break;
+    }
+    po.seed = options.seed + 104729 * round;
+    const PlanResult plan = planner->plan(problem, po);
+    result.plan_time_s += plan.time_s;
+    PlanRecord pr{round,          plan.status,   plan.message,
+                  plan.expansions, plan.generated, plan.kept,
+                  static_cast<int>(plan.steps.size()),
+                  plan.best_p,    plan.steps.empty() ? 0.0 : plan.steps[0].p,
+                  plan.time_s,    seen.errors.position_mm, seen.errors.rotation_deg};
+    result.plans.push_back(pr);
+    say(fmt("  plan      %.2f s, ", plan.time_s) + std::to_string(plan.expansions) +
+        " nodes expanded, " + std::to_string(plan.generated) + " parameters, " +
+        std::to_string(plan.kept) + " kept, best p " + fmt("%.2f", plan.best_p) + ": " +
+        to_string(plan.status) + " (" + plan.message + ")");
+    if (plan.steps.empty()) {
+      result.message = std::string("planner: ") + to_string(plan.status) + ": " + plan.message;
+      break;
+    }
+    const size_t n = method->replan ? 1 : plan.steps.size();
+    for (size_t k = 0; k < n && result.plan_length < options.max_actions; ++k) {
+      const PlannedStep& step = plan.steps[k];
+      // Open-loop steps were generated at the pose the previous one predicted.
+      const Pose from = k == 0 ? seen.state.pose : plan.steps[k - 1].predicted;
+      ActionRecord rec;
+      rec.round = round;
+      rec.action = step.action;
+      rec.p = step.p;
+      rec.predicted = step.predicted;
+      rec.before = world.object_pose();
+      // Every action starts from the ready posture, as every data-generation execution does:
+      // after a fault the arm may be left pressed against the shelf.
+      world.set_robot_configuration(panda_ready_posture());
+      say(std::string("  execute   ") + to_string(step.action.kind) + " " + to_string(step.action.type) +
+          fmt(" (p %.2f)", step.p));
+      // The parameter is written in the perceived object frame: the simulator's frame may
+      // label the axes otherwise (engine/skills rebase_parameter keeps the world geometry).
+      rec.outcome = execute_action(
+          world, rebase_parameter(step.action, from, world.object_pose()),
+          options.skill, options.record_logs ? &rec.log : nullptr);
+      const PoseError e = truth_goal.error(world.object_pose());
+      say(std::string("            ") + to_string(rec.outcome.status) +
+          (rec.outcome.preconditions_satisfied ? ", preconditions satisfied"
+                                               : ", preconditions not satisfied") +
+          fmt("; to goal %.1f mm, %.1f deg", 1e3 * e.position, e.rotation * 180 / M_PI));
+      result.actions.push_back(std::move(rec));
+      ++result.plan_length;
+    }
+  }
+  result.final_pose = world.object_pose();
+  result.final_error = truth_goal.error(result.final_pose);
+  result.success = truth_goal.reached(result.final_pose);
+  result.status = result.success ? SolveStatus::kSolved : SolveStatus::kNotSolved;
+  result.total_time_s = seconds_since(t0);
+  return result;
+}
+
+}  // namespace shelfplan

@@ -1,0 +1,173 @@
+// The reference's planner (appendix C): best-first search like Real-time A*, greedier and
+// faster. At most max_expansions nodes are expanded, none deeper than max_depth; each
+// expansion generates every parameter, scores them in one batch, keeps one per subgoal pose
+// (softmax sampling) and predicts where each leaves the object. Edge cost: D(parent, child)
+// (d + 0.5 theta); heuristic: p * D(child, goal) + (1 - p) * 1, with p the incoming action's
+// predicted probability. The search stops at the first generated node that passes the goal
+// test. When the expansions or the time run out first, the path to the best open node is
+// returned (status budget_exhausted): real-time search commits to its first action anyway.
+#include <chrono>
+#include <queue>
+#include <random>
+
+#include "engine/planner/planner.h"
+#include "engine/planner/subgoal_pruning.h"
+
+namespace shelfplan {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Node {
+  int parent = -1;
+  int depth = 0;
+  PlanningState state;
+  PlannedStep step;  // the incoming action (unused at the root)
+  double g = 0, h = 0;
+  double f() const { return g + h; }
+};
+
+class RtaStarPlanner : public Planner {
+ public:
+  std::string name() const override { return "rta-star"; }
+
+  PlanResult plan(const PlanningProblem& problem, const PlannerOptions& options) override {
+    const Clock::time_point t0 = Clock::now();
+    const Clock::time_point deadline =
+        t0 + std::chrono::duration_cast<Clock::duration>(
+                 std::chrono::duration<double>(options.budget_s));
+    problem.scorer->set_deadline(deadline);
+    std::mt19937_64 rng(options.seed);
+    PlanResult result;
+    nodes_.clear();
+    nodes_.push_back({-1, 0, problem.start, {}, 0, problem.goal.distance(problem.start.pose)});
+    auto finish = [&](PlanStatus status, std::string message, int node) {
+      result.status = status;
+      result.message = std::move(message);
+      if (node >= 0) result.steps = path_to(node);
+      result.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+      return result;
+    };
+    if (problem.goal.reached(problem.start.pose))
+      return finish(PlanStatus::kFound, "the start passes the goal test", 0);
+
+    auto worse = [this](int a, int b) { return nodes_[a].f() > nodes_[b].f(); };
+    std::priority_queue<int, std::vector<int>, decltype(worse)> open(worse);
+    open.push(0);
+    while (!open.empty()) {
+      if (result.expansions >= options.max_expansions)
+        return finish(PlanStatus::kBudgetExhausted,
+                      std::to_string(result.expansions) + " expansions, no path to the goal",
+                      best_open(open));
+      if (Clock::now() > deadline)
+        return finish(PlanStatus::kBudgetExhausted, "planning budget of " +
+                                                        std::to_string(options.budget_s) +
+                                                        " s used up",
+                      best_open(open));
+      const int id = open.top();
+      open.pop();
+      if (nodes_[id].depth >= options.max_depth) continue;
+      ++result.expansions;
+      std::string error;
+      const std::vector<int> children = expand(problem, options, id, rng, &result, &error);
+      if (!error.empty()) {
+        const bool budget = Clock::now() > deadline;
+        return finish(budget ? PlanStatus::kBudgetExhausted : PlanStatus::kError, error,
+                      budget && !open.empty() ? best_open(open) : -1);
+      }
+      for (int c : children) {
+        if (problem.goal.reached(nodes_[c].state.pose))
+          return finish(PlanStatus::kFound,
+                        "path to the goal of " + std::to_string(nodes_[c].depth) + " actions",
+                        c);
+        open.push(c);
+      }
+    }
+    return finish(PlanStatus::kNoPlan,
+                  nodes_.size() == 1 ? "no applicable action at the start"
+                                     : "every node within depth " +
+                                           std::to_string(options.max_depth) +
+                                           " expanded, none reaches the goal",
+                  -1);
+  }
+
+ private:
+  std::vector<int> expand(const PlanningProblem& problem, const PlannerOptions& options, int id,
+                          std::mt19937_64& rng, PlanResult* result, std::string* error) {
+    const PlanningState state = nodes_[id].state;  // copy: nodes_ grows below
+    std::vector<Action> actions = problem.generator->generate(state, problem.goal.goal);
+    result->generated += static_cast<long>(actions.size());
+    if (actions.empty()) return {};
+    std::vector<Action> kept;
+    std::vector<double> p;
+    if (problem.scorer->score_after_pruning()) {
+      for (size_t i : prune_per_subgoal(actions, {}, options.softmax_temperature, rng))
+        kept.push_back(actions[i]);
+      if (!score(problem, state, kept, &p, result, error)) return {};
+    } else {
+      std::vector<double> all;
+      if (!score(problem, state, actions, &all, result, error)) return {};
+      for (size_t i : prune_per_subgoal(actions, all, options.softmax_temperature, rng)) {
+        kept.push_back(actions[i]);
+        p.push_back(all[i]);
+      }
+    }
+    result->kept += static_cast<long>(kept.size());
+    const std::vector<Pose> poses = problem.transition->predict(state, kept);
+    std::vector<int> children;
+    for (size_t i = 0; i < kept.size(); ++i) {
+      Node child;
+      child.parent = id;
+      child.depth = nodes_[id].depth + 1;
+      child.state = moved_state(state, poses[i]);
+      child.step = {kept[i], p[i], poses[i]};
+      child.g = nodes_[id].g + pose_distance(state.pose, poses[i]);
+      child.h = p[i] * problem.goal.distance(poses[i]) + (1 - p[i]);
+      if (id == 0) result->best_p = std::max(result->best_p, p[i]);
+      children.push_back(static_cast<int>(nodes_.size()));
+      nodes_.push_back(std::move(child));
+    }
+    return children;
+  }
+
+  static bool score(const PlanningProblem& problem, const PlanningState& state,
+                    const std::vector<Action>& actions, std::vector<double>* p,
+                    PlanResult* result, std::string* error) {
+    ScoreResult s = problem.scorer->score(state, actions);
+    result->scored += static_cast<long>(actions.size());
+    if (!s.ok || s.p.size() != actions.size()) {
+      *error = s.ok ? "scorer " + problem.scorer->name() + " returned " +
+                          std::to_string(s.p.size()) + " values for " +
+                          std::to_string(actions.size()) + " actions"
+                    : s.message;
+      return false;
+    }
+    for (double& v : s.p) v = std::clamp(v, 0.0, 1.0);
+    *p = std::move(s.p);
+    return true;
+  }
+
+  template <class Queue>
+  int best_open(Queue open) const {
+    // The open node with the smallest f that is not the root (the root has no first action).
+    while (!open.empty()) {
+      if (open.top() != 0) return open.top();
+      open.pop();
+    }
+    return -1;
+  }
+
+  std::vector<PlannedStep> path_to(int node) const {
+    std::vector<PlannedStep> steps;
+    for (int n = node; n > 0; n = nodes_[n].parent) steps.insert(steps.begin(), nodes_[n].step);
+    return steps;
+  }
+
+  std::vector<Node> nodes_;
+};
+
+}  // namespace
+
+std::unique_ptr<Planner> make_rta_star_planner() { return std::make_unique<RtaStarPlanner>(); }
+
+}  // namespace shelfplan

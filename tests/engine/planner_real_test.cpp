@@ -1,0 +1,54 @@
+// The planner with the real successor function (engine/skills generate_parameters at the
+// perceived state) on a task whose goal is one obvious step away: a box in the middle of the
+// shelf, the goal 6 cm to the side in the same stable pose.
+#include <gtest/gtest.h>
+
+#include "engine/planner/perceive_state.h"
+#include "engine/planner/planner.h"
+#include "engine/planner/goal_frame.h"
+#include "engine/planner/skill_action_generator.h"
+#include "engine/task_problem.h"
+
+namespace shelfplan {
+namespace {
+
+const char* kTask = R"(name: one-step
+shelf:
+  type: full
+object:
+  catalogue: cracker_box
+  scale: [0.8, 0.8, 0.8]
+start:
+  position: [0.0, 0.0]
+  stable_pose: z-
+goal:
+  position: [0.0, -0.06]
+  stable_pose: z-
+solver: shelfplan-gi
+seed: 3
+)";
+
+TEST(PlannerWithSkills, FindsTheObviousOneStepPlan) {
+  const TaskProblem task = parse_task_problem(kTask, "one_step.yaml");
+  const PerceivedState seen = perceive_state(task, task.start, 1);
+  ASSERT_TRUE(seen.ok) << seen.message;
+  const std::unique_ptr<ActionGenerator> generator = make_skill_action_generator(task);
+  std::string error;
+  std::unique_ptr<Scorer> scorer = make_scorer("always", {}, &error);
+  std::unique_ptr<TransitionModel> transition = make_transition_model("subgoal", {}, &error);
+  const Pose goal = goal_in_perceived_frame(task.object.primitive, task.goal, seen.state.primitive);
+  PlanningProblem problem{seen.state, GoalTest{seen.state.primitive, goal}, generator.get(),
+                          scorer.get(), transition.get()};
+  const PlanResult r = make_planner("rta-star")->plan(problem, {});
+  ASSERT_EQ(r.status, PlanStatus::kFound) << r.message;
+  ASSERT_EQ(r.steps.size(), 1u);
+  EXPECT_EQ(r.expansions, 1);
+  EXPECT_GT(r.generated, r.kept);  // pruning: many parameters per subgoal
+  // The step lands on the goal in the ground-truth frame too.
+  const GoalTest truth{task.object.primitive, task.goal};
+  EXPECT_TRUE(problem.goal.reached(r.steps[0].predicted));
+  EXPECT_LT(truth.error(r.steps[0].predicted).position, 0.015);
+}
+
+}  // namespace
+}  // namespace shelfplan

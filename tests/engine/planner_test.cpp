@@ -1,0 +1,206 @@
+// The planner on synthetic successor models: a plane grid where every action moves the object
+// by one step in x or y, with scorers whose p is known. Checks appendix C's behaviour: the
+// one-step plan is found, pruning keeps one parameter per subgoal, an unreachable goal ends
+// no_plan, the budget is respected.
+#include "engine/planner/planner.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <set>
+#include <thread>
+
+#include "engine/planner/subgoal_pruning.h"
+
+namespace shelfplan {
+namespace {
+
+Action move_action(const Pose& from, const Eigen::Vector3d& delta, const std::string& type) {
+  Action a;
+  a.kind = SkillKind::kHfvc;
+  a.label = type;
+  a.subgoal = from;
+  a.subgoal.translation() += delta;
+  a.hfvc.subgoal = a.subgoal;
+  return a;
+}
+
+// Four moves of `step` along +-x, +-y, each offered through `contacts` parameters (same
+// subgoal, different "contact"), plus optionally a direct move to the goal.
+class GridGenerator : public ActionGenerator {
+ public:
+  GridGenerator(double step, int contacts, bool direct) : step_(step), contacts_(contacts), direct_(direct) {}
+  std::vector<Action> generate(const PlanningState& s, const Pose& goal) const override {
+    std::vector<Action> out;
+    const Eigen::Vector3d d[4] = {{step_, 0, 0}, {-step_, 0, 0}, {0, step_, 0}, {0, -step_, 0}};
+    for (const auto& delta : d)
+      for (int c = 0; c < contacts_; ++c)
+        out.push_back(move_action(s.pose, delta, "contact-" + std::to_string(c)));
+    if (direct_) {
+      Action a = move_action(s.pose, goal.translation() - s.pose.translation(), "direct");
+      out.push_back(a);
+    }
+    ++calls;
+    return out;
+  }
+  mutable int calls = 0;
+
+ private:
+  double step_;
+  int contacts_;
+  bool direct_;
+};
+
+class NoActions : public ActionGenerator {
+ public:
+  std::vector<Action> generate(const PlanningState&, const Pose&) const override { return {}; }
+};
+
+// p by the contact label: contact-0 always fails, others succeed with p = 0.9; "direct" 0.8.
+class LabelScorer : public Scorer {
+ public:
+  explicit LabelScorer(double sleep_s = 0) : sleep_s_(sleep_s) {}
+  std::string name() const override { return "label"; }
+  ScoreResult score(const PlanningState&, const std::vector<Action>& actions) override {
+    if (sleep_s_ > 0) std::this_thread::sleep_for(std::chrono::duration<double>(sleep_s_));
+    ScoreResult r;
+    for (const Action& a : actions)
+      r.p.push_back(a.label == "contact-0" ? 0.0 : a.label == "direct" ? 0.8 : 0.9);
+    return r;
+  }
+
+ private:
+  double sleep_s_;
+};
+
+struct Fixture {
+  std::unique_ptr<TransitionModel> transition;
+  std::unique_ptr<Planner> planner = make_planner("rta-star");
+  PlanningProblem problem;
+  Fixture(const ActionGenerator& g, Scorer& s, const Pose& goal) {
+    std::string error;
+    transition = make_transition_model("subgoal", {}, &error);
+    problem.start.primitive = Primitive::cuboid(0.05, 0.05, 0.1);
+    problem.start.pose = make_pose({0, 0, 0.05});
+    problem.goal = {problem.start.primitive, goal};
+    problem.generator = &g;
+    problem.scorer = &s;
+    problem.transition = transition.get();
+  }
+};
+
+TEST(Planner, FindsTheObviousOneStepPlan) {
+  GridGenerator gen(0.05, 3, true);
+  LabelScorer scorer;
+  const Pose goal = make_pose({0.12, -0.07, 0.05});
+  Fixture f(gen, scorer, goal);
+  const PlanResult r = f.planner->plan(f.problem, {});
+  ASSERT_EQ(r.status, PlanStatus::kFound) << r.message;
+  ASSERT_EQ(r.steps.size(), 1u);
+  EXPECT_EQ(r.steps[0].action.label, "direct");
+  EXPECT_NEAR((r.steps[0].predicted.translation() - goal.translation()).norm(), 0, 1e-12);
+  EXPECT_EQ(r.expansions, 1);
+  EXPECT_DOUBLE_EQ(r.best_p, 0.9);
+}
+
+TEST(Planner, FindsATwoStepPlanOnTheGrid) {
+  GridGenerator gen(0.05, 3, false);
+  LabelScorer scorer;
+  Fixture f(gen, scorer, make_pose({0.05, 0.05, 0.05}));
+  const PlanResult r = f.planner->plan(f.problem, {});
+  ASSERT_EQ(r.status, PlanStatus::kFound) << r.message;
+  ASSERT_EQ(r.steps.size(), 2u);
+  // The heuristic steers towards the goal: both moves are positive, neither uses the
+  // contact that always fails (softmax at T = 0.1: e^-9 against the others).
+  for (const PlannedStep& s : r.steps) EXPECT_NE(s.action.label, "contact-0");
+  EXPECT_LE(r.expansions, 3);
+}
+
+TEST(Planner, PruningKeepsOneParameterPerSubgoal) {
+  GridGenerator gen(0.05, 5, false);
+  std::vector<Action> actions = gen.generate({}, Pose::Identity());
+  ASSERT_EQ(actions.size(), 20u);
+  std::vector<double> p(actions.size(), 0.5);
+  for (size_t i = 0; i < actions.size(); ++i)
+    if (actions[i].label == "contact-3") p[i] = 1.0;
+  std::mt19937_64 rng(1);
+  int high = 0, total = 0;
+  for (int trial = 0; trial < 50; ++trial) {
+    const std::vector<size_t> kept = prune_per_subgoal(actions, p, 0.1, rng);
+    ASSERT_EQ(kept.size(), 4u);  // four subgoals
+    std::set<std::string> keys;
+    for (size_t i : kept) keys.insert(subgoal_key(actions[i].subgoal));
+    EXPECT_EQ(keys.size(), 4u);
+    for (size_t i : kept) high += actions[i].label == "contact-3", ++total;
+  }
+  // Softmax at T = 0.1: weight e^5 = 148 against 4 others at 1, so ~97 % pick contact-3.
+  EXPECT_GT(high, total * 9 / 10);
+  // Seeded: the same seed gives the same choice.
+  std::mt19937_64 a(7), b(7);
+  EXPECT_EQ(prune_per_subgoal(actions, p, 1.0, a), prune_per_subgoal(actions, p, 1.0, b));
+}
+
+TEST(Planner, NoActionsIsNoPlan) {
+  NoActions gen;
+  LabelScorer scorer;
+  Fixture f(gen, scorer, make_pose({0.1, 0, 0.05}));
+  const PlanResult r = f.planner->plan(f.problem, {});
+  EXPECT_EQ(r.status, PlanStatus::kNoPlan);
+  EXPECT_TRUE(r.steps.empty());
+}
+
+TEST(Planner, UnreachableGoalWithinDepthIsNoPlan) {
+  // Steps of 5 cm, goal 30 cm away, depth 2: the whole tree (1 + 4 + 16 nodes, 5 expansions)
+  // is searched and nothing reaches the goal.
+  GridGenerator gen(0.05, 1, false);
+  LabelScorer scorer;
+  Fixture f(gen, scorer, make_pose({0.3, 0, 0.05}));
+  PlannerOptions o;
+  o.max_depth = 2;
+  o.max_expansions = 100;
+  const PlanResult r = f.planner->plan(f.problem, o);
+  EXPECT_EQ(r.status, PlanStatus::kNoPlan) << r.message;
+  EXPECT_EQ(r.expansions, 5);
+}
+
+TEST(Planner, ExpansionLimitGivesBestPartialPlan) {
+  GridGenerator gen(0.05, 2, false);
+  LabelScorer scorer;
+  Fixture f(gen, scorer, make_pose({0.5, 0, 0.05}));
+  const PlanResult r = f.planner->plan(f.problem, {});
+  EXPECT_EQ(r.status, PlanStatus::kBudgetExhausted);
+  EXPECT_EQ(r.expansions, 10);
+  ASSERT_FALSE(r.steps.empty());
+  // The first action heads for the goal (+x).
+  EXPECT_GT(r.steps[0].predicted.translation().x(), 0.01);
+}
+
+TEST(Planner, TimeBudgetIsRespected) {
+  GridGenerator gen(0.05, 2, false);
+  LabelScorer scorer(0.05);  // 50 ms per scoring call
+  Fixture f(gen, scorer, make_pose({0.5, 0, 0.05}));
+  PlannerOptions o;
+  o.budget_s = 0.2;
+  o.max_expansions = 1000;
+  const auto t0 = std::chrono::steady_clock::now();
+  const PlanResult r = f.planner->plan(f.problem, o);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(r.status, PlanStatus::kBudgetExhausted);
+  EXPECT_LT(wall, 0.2 + 0.1);  // the budget plus at most one scoring call
+  EXPECT_GE(r.expansions, 2);
+}
+
+TEST(Planner, StartAtTheGoalNeedsNoAction) {
+  GridGenerator gen(0.05, 1, false);
+  LabelScorer scorer;
+  // 1 cm and 180 deg about z away: within tolerance thanks to the box's symmetry.
+  Pose goal = make_pose({0.01, 0, 0.05}, Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix());
+  Fixture f(gen, scorer, goal);
+  const PlanResult r = f.planner->plan(f.problem, {});
+  EXPECT_EQ(r.status, PlanStatus::kFound);
+  EXPECT_TRUE(r.steps.empty());
+  EXPECT_EQ(gen.calls, 0);
+}
+
+}  // namespace
+}  // namespace shelfplan

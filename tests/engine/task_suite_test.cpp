@@ -1,0 +1,41 @@
+#include "engine/planner/task_suite.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "engine/task_problem.h"
+#include "geometry/scene.h"
+
+namespace shelfplan {
+namespace {
+
+TEST(TaskSuite, TasksLoadAreTaggedAndSeeded) {
+  const std::vector<SuiteTask> a = generate_suite(3, 60), b = generate_suite(3, 60);
+  ASSERT_EQ(a.size(), 60u);
+  std::map<std::string, int> tags;
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].yaml, b[i].yaml);  // same seed, same suite
+    const TaskProblem t = parse_task_problem(a[i].yaml, a[i].file_name);
+    EXPECT_EQ(t.tags, a[i].tags);
+    EXPECT_TRUE(placement_violation(t.shelf, t.object.primitive, t.start).empty());
+    EXPECT_TRUE(placement_violation(t.shelf, t.object.primitive, t.goal).empty());
+    for (const std::string& tag : t.tags) ++tags[tag];
+  }
+  // Near a wall with p = 0.7 each: wall->wall ~49 %, middle->middle ~9 %.
+  EXPECT_GT(tags["wall->wall"], tags["middle->middle"]);
+  EXPECT_GT(tags["same-stable-pose"], 10);
+  EXPECT_GT(tags["different-stable-pose"], 10);
+  EXPECT_NE(generate_suite(4, 1)[0].yaml, a[0].yaml);
+}
+
+TEST(TaskProblem, DescriptionAndTagsAreOptional) {
+  const std::string base = generate_suite(1, 1)[0].yaml;
+  const TaskProblem t = parse_task_problem(base, "t.yaml");
+  EXPECT_FALSE(t.description.empty());
+  EXPECT_EQ(t.tags.size(), 2u);
+  EXPECT_THROW(parse_task_problem(base + "tags2: [x]\n", "t.yaml"), std::exception);
+}
+
+}  // namespace
+}  // namespace shelfplan
