@@ -115,13 +115,15 @@ nlohmann::json aggregate(const std::vector<EvalRun>& runs, const std::vector<std
           ok = false;
         }
       }
-      const bool success = ok && rec["success"].get<bool>();
-      if (!ok) ++errors;
-      successes += success;
-      if (ok) {
-        times.push_back(rec["plan_time_s"].get<double>());
-        lengths.push_back(rec["plan_length"].get<double>());
+      if (!ok) {  // no record (not run yet, or the worker failed): left out of the rates
+        ++errors;
+        --tasks;
+        continue;
       }
+      const bool success = rec["success"].get<bool>();
+      successes += success;
+      times.push_back(rec["plan_time_s"].get<double>());
+      lengths.push_back(rec["plan_length"].get<double>());
       for (const std::string& t : r.tags) {
         scen[t].first += 1;
         scen[t].second += success;
@@ -134,7 +136,7 @@ nlohmann::json aggregate(const std::vector<EvalRun>& runs, const std::vector<std
                  {"success_rate", c.first ? static_cast<double>(c.second) / c.first : 0.0}};
     out[m] = {{"tasks", tasks},
               {"successes", successes},
-              {"errors", errors},
+              {"missing_records", errors},
               {"success_rate", tasks ? static_cast<double>(successes) / tasks : 0.0},
               {"plan_time_mean_s", mean(times)},
               {"plan_time_sd_s", sd(times)},

@@ -30,8 +30,9 @@ struct WorkerOptions {
 // Returns how many workers failed to produce a record (exit 2 or 3, crash).
 int run_workers(const std::vector<EvalRun>& runs, const WorkerOptions& options);
 
-// Per method: tasks, success_rate, plan_time_mean_s, plan_time_sd_s, plan_length_mean,
-// plan_length_sd, errors (no record), by_scenario {tag: {tasks, success_rate}}.
+// Per method, over the runs that have a record: tasks, successes, success_rate,
+// plan_time_mean_s, plan_time_sd_s, plan_length_mean, plan_length_sd, by_scenario {tag: {tasks,
+// successes, success_rate}}; missing_records counts runs without one (not run, worker failed).
 nlohmann::json aggregate(const std::vector<EvalRun>& runs, const std::vector<std::string>& methods);
 
 std::string markdown_tables(const nlohmann::json& summary, const std::vector<std::string>& methods);

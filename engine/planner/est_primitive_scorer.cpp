@@ -31,10 +31,12 @@ class EstPrimitiveScorer : public Scorer {
     const WorldState start = world.save();
     for (const Action& a : actions) {
       if (std::chrono::steady_clock::now() > deadline_) {
-        r.ok = false;
+        // Out of planning time: the parameters not simulated count as failures (the planner
+        // orders them most promising first and stops at its deadline anyway).
         r.message = "est-primitive: planning budget reached after simulating " +
                     std::to_string(r.p.size()) + " of " + std::to_string(actions.size()) +
                     " parameters";
+        r.p.resize(actions.size(), 0.0);
         return r;
       }
       world.restore(start);

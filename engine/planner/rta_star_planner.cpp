@@ -5,7 +5,8 @@
 // (d + 0.5 theta); heuristic: p * D(child, goal) + (1 - p) * 1, with p the incoming action's
 // predicted probability. The search stops at the first generated node that passes the goal
 // test. When the expansions or the time run out first, the path to the best open node is
-// returned (status budget_exhausted): real-time search commits to its first action anyway.
+// returned (status budget_exhausted): the generated node with the smallest f: real-time search commits to its first action anyway.
+#include <algorithm>
 #include <chrono>
 #include <queue>
 #include <random>
@@ -73,7 +74,7 @@ class RtaStarPlanner : public Planner {
       if (!error.empty()) {
         const bool budget = Clock::now() > deadline;
         return finish(budget ? PlanStatus::kBudgetExhausted : PlanStatus::kError, error,
-                      budget && !open.empty() ? best_open(open) : -1);
+                      budget ? best_open(open) : -1);
       }
       for (int c : children) {
         if (problem.goal.reached(nodes_[c].state.pose))
@@ -103,6 +104,10 @@ class RtaStarPlanner : public Planner {
     if (problem.scorer->score_after_pruning()) {
       for (size_t i : prune_per_subgoal(actions, {}, options.softmax_temperature, rng))
         kept.push_back(actions[i]);
+      // An expensive scorer may run out of time: the survivors closest to the goal first.
+      std::stable_sort(kept.begin(), kept.end(), [&](const Action& a, const Action& b) {
+        return problem.goal.distance(a.subgoal) < problem.goal.distance(b.subgoal);
+      });
       if (!score(problem, state, kept, &p, result, error)) return {};
     } else {
       std::vector<double> all;
@@ -147,14 +152,14 @@ class RtaStarPlanner : public Planner {
     return true;
   }
 
+  // The generated node (open or expanded, not the root) with the smallest f: where real-time
+  // search commits when it has no path to the goal.
   template <class Queue>
-  int best_open(Queue open) const {
-    // The open node with the smallest f that is not the root (the root has no first action).
-    while (!open.empty()) {
-      if (open.top() != 0) return open.top();
-      open.pop();
-    }
-    return -1;
+  int best_open(const Queue&) const {
+    int best = -1;
+    for (int n = 1; n < static_cast<int>(nodes_.size()); ++n)
+      if (best < 0 || nodes_[n].f() < nodes_[best].f()) best = n;
+    return best;
   }
 
   std::vector<PlannedStep> path_to(int node) const {
