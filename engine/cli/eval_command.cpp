@@ -40,24 +40,28 @@ class EvalCommand : public Command {
                    "DIR/../eval-runs-<name of DIR>");
     app.add_option("--markdown", markdown_, "Write the tables as Markdown");
     app.add_option("--png", png_, "Directory for plots (gnuplot)");
-    app.add_option("--shard", shard_, "Run only slice I of K (0 <= I < K) of the task x method runs");
+    app.add_option("--shard", shard_,
+                   "Run only slice I of K (0 <= I < K) of the task x method runs");
     app.add_option("--model", model_, "Learned model file for the learned methods");
     app.add_option("--budget", budget_, "Planning budget per call (s; default: each task's)")
         ->check(CLI::Range(0.01, 1e4));
     app.add_option("--max-actions", max_actions_, "Executed actions per run before giving up")
         ->check(CLI::Range(1, 100));
-    app.add_option("--time-limit", time_limit_, "Wall clock per run (s)")->check(CLI::Range(1.0, 1e6));
+    app.add_option("--time-limit", time_limit_, "Wall clock per run (s)")
+        ->check(CLI::Range(1.0, 1e6));
     app.add_flag("--no-run", no_run_, "Only aggregate the records on disk (e.g. merged shards)");
   }
 
   int run(const CommonOptions& common) override {
     const std::vector<std::string> methods = methods_.empty() ? method_names() : split(methods_);
     for (const std::string& m : methods)
-      if (!find_method(m)) throw InputError("--methods", 0, 0, "--methods", "unknown method '" + m + "'");
+      if (!find_method(m))
+        throw InputError("--methods", 0, 0, "--methods", "unknown method '" + m + "'");
     int shard_i = 0, shard_k = 1;
     if (!shard_.empty() && (std::sscanf(shard_.c_str(), "%d/%d", &shard_i, &shard_k) != 2 ||
                             shard_k < 1 || shard_i < 0 || shard_i >= shard_k))
-      throw InputError("--shard", 0, 0, "--shard", "expected I/K with 0 <= I < K, got '" + shard_ + "'");
+      throw InputError("--shard", 0, 0, "--shard",
+                       "expected I/K with 0 <= I < K, got '" + shard_ + "'");
     if (!fs::is_directory(dir_)) throw InputError(dir_, 0, 0, "dir", "not a directory");
     std::vector<std::string> files;
     for (const auto& e : fs::directory_iterator(dir_))
@@ -110,7 +114,9 @@ class EvalCommand : public Command {
     const nlohmann::json summary = aggregate(table_runs, methods);
     const std::string md = markdown_tables(summary, methods);
     std::printf("%s", md.c_str());
-    if (failed) std::printf("\n%d worker(s) failed to write a record (logs in %s)\n", failed, runs_dir_.c_str());
+    if (failed)
+      std::printf("\n%d worker(s) failed to write a record (logs in %s)\n", failed,
+                  runs_dir_.c_str());
     if (!markdown_.empty()) write_text_file(markdown_, md);
     if (!png_.empty()) {
       fs::create_directories(png_, ec);

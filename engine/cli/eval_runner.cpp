@@ -17,8 +17,8 @@ namespace shelfplan::cli {
 namespace {
 
 pid_t spawn(const EvalRun& run, const WorkerOptions& o) {
-  std::vector<std::string> args = {o.executable, "solve", run.task_path, "--method", run.method,
-                                   "--json", run.record_path, "--cap-tolerance"};
+  std::vector<std::string> args = {o.executable, "solve",  run.task_path,   "--method",
+                                   run.method,   "--json", run.record_path, "--cap-tolerance"};
   if (!o.model_path.empty()) args.insert(args.end(), {"--model", o.model_path});
   if (!o.solver.empty()) args.insert(args.end(), {"--solver", o.solver});
   if (o.budget_s > 0) args.insert(args.end(), {"--budget", std::to_string(o.budget_s)});
@@ -88,14 +88,16 @@ int run_workers(const std::vector<EvalRun>& runs, const WorkerOptions& o) {
     if (code != 0 && code != 1) ++failed;
     progress.step(done, todo.size(),
                   r.task_name + " " + r.method + ": " +
-                      (code == 0 ? "solved" : code == 1 ? "not solved"
-                                                       : "worker failed (see " + r.log_path + ")"));
+                      (code == 0   ? "solved"
+                       : code == 1 ? "not solved"
+                                   : "worker failed (see " + r.log_path + ")"));
   }
   progress.done();
   return failed;
 }
 
-nlohmann::json aggregate(const std::vector<EvalRun>& runs, const std::vector<std::string>& methods) {
+nlohmann::json aggregate(const std::vector<EvalRun>& runs,
+                         const std::vector<std::string>& methods) {
   nlohmann::json out = nlohmann::json::object();
   for (const std::string& m : methods) {
     std::vector<double> times, lengths;
@@ -154,8 +156,8 @@ std::string markdown_tables(const nlohmann::json& s, const std::vector<std::stri
   std::set<std::string> tags;
   for (const std::string& m : methods) {
     const nlohmann::json& j = s.at(m);
-    std::snprintf(buf, sizeof buf, "| %s | %d | %.1f %% | %.2f ± %.2f | %.2f ± %.2f |\n",
-                  m.c_str(), j["tasks"].get<int>(), 100 * j["success_rate"].get<double>(),
+    std::snprintf(buf, sizeof buf, "| %s | %d | %.1f %% | %.2f ± %.2f | %.2f ± %.2f |\n", m.c_str(),
+                  j["tasks"].get<int>(), 100 * j["success_rate"].get<double>(),
                   j["plan_time_mean_s"].get<double>(), j["plan_time_sd_s"].get<double>(),
                   j["plan_length_mean"].get<double>(), j["plan_length_sd"].get<double>());
     md += buf;

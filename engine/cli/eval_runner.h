@@ -39,8 +39,7 @@ std::string markdown_tables(const nlohmann::json& summary, const std::vector<std
 
 // Bar charts (gnuplot, PNG) of success per method and per scenario into `directory`;
 // returns "" or why it failed.
-std::string write_eval_plots(const nlohmann::json& summary,
-                             const std::vector<std::string>& methods,
+std::string write_eval_plots(const nlohmann::json& summary, const std::vector<std::string>& methods,
                              const std::string& directory);
 
 }  // namespace shelfplan::cli

@@ -21,7 +21,9 @@ class SolveCommand : public Command {
  public:
   void configure(CLI::App& app) override {
     app.add_option("task", path_, "Task problem file (problems/tasks/*.yaml)")->required();
-    app.add_option("--method", method_, "Planning method: " + join(method_names()))
+    app.add_option("--method", method_,
+                   "Planning method: " + join(method_names()) +
+                       " (default: ours, or no-pc when no precondition model can be loaded)")
         ->check(CLI::IsMember(method_names()));
     app.add_option("--model", model_,
                    "Learned precondition model file (methods ours, only-pick-place, no-replan, "
@@ -61,10 +63,21 @@ class SolveCommand : public Command {
     options.record_logs = !png_.empty();
     // HFVC synthesis backend: --solver, else the task's `solver`.
     options.skill.hfvc.solver = common.solver.empty() ? task.solver : common.solver;
-    print_task_header(task, method_);
     const std::unique_ptr<ActionGenerator> generator = make_skill_action_generator(task);
-    const SolveResult r =
-        solve_task(task, *generator, options, [&](const std::string& s) { progress.line(s); });
+    auto report = [&](const std::string& s) { progress.line(s); };
+    if (method_.empty()) {
+      // Without a trained model `ours` cannot run: say so and fall back to No-PC.
+      options.method = "ours";
+      SolveOptions probe = options;
+      probe.max_actions = 0;
+      const SolveResult p = solve_task(task, *generator, probe);
+      options.method = p.status == SolveStatus::kSetupError ? "no-pc" : "ours";
+      if (p.status == SolveStatus::kSetupError)
+        progress.line("note: method ours unavailable (" + p.message + "); using no-pc");
+    }
+    method_ = options.method;
+    print_task_header(task, method_);
+    const SolveResult r = solve_task(task, *generator, options, report);
     if (r.status == SolveStatus::kSetupError)
       throw InputError(model_.empty() ? path_ : model_, 0, 0,
                        model_.empty() ? "--method" : "--model", r.message);
@@ -85,7 +98,7 @@ class SolveCommand : public Command {
     return s;
   }
 
-  std::string path_, method_ = "ours", model_, png_;
+  std::string path_, method_, model_, png_;
   int max_actions_ = 0;
   double time_limit_ = 900, budget_ = 0;
   bool cap_tolerance_ = false;

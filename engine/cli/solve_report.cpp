@@ -97,26 +97,28 @@ nlohmann::json solve_json(const TaskProblem& task, const std::string& method,
                        {"add_to_subgoal_m", a.outcome.add_to_subgoal},
                        {"sim_time_s", a.outcome.sim_time_s},
                        {"wall_time_s", a.outcome.wall_time_s}});
-  return {{"task", task.name},
-          {"file", task.file},
-          {"description", task.description},
-          {"tags", task.tags},
-          {"method", method},
-          {"success", r.success},
-          {"status", to_string(r.status)},
-          {"message", r.message},
-          {"plan_time_s", r.plan_time_s},
-          {"total_time_s", r.total_time_s},
-          {"plan_length", r.plan_length},
-          {"final_error", {{"position_m", r.final_error.position},
-                           {"rotation_deg", r.final_error.rotation * kDeg}}},
-          {"goal_tolerance", {{"position_m", task.planner.goal_position_tolerance},
-                              {"rotation_deg", task.planner.goal_rotation_tolerance * kDeg}}},
-          {"start", pose_to_json(task.start)},
-          {"goal", pose_to_json(task.goal)},
-          {"final_pose", pose_to_json(r.final_pose)},
-          {"plans", plans},
-          {"actions", actions}};
+  return {
+      {"task", task.name},
+      {"file", task.file},
+      {"description", task.description},
+      {"tags", task.tags},
+      {"method", method},
+      {"success", r.success},
+      {"status", to_string(r.status)},
+      {"message", r.message},
+      {"plan_time_s", r.plan_time_s},
+      {"total_time_s", r.total_time_s},
+      {"plan_length", r.plan_length},
+      {"final_error",
+       {{"position_m", r.final_error.position}, {"rotation_deg", r.final_error.rotation * kDeg}}},
+      {"goal_tolerance",
+       {{"position_m", task.planner.goal_position_tolerance},
+        {"rotation_deg", task.planner.goal_rotation_tolerance * kDeg}}},
+      {"start", pose_to_json(task.start)},
+      {"goal", pose_to_json(task.goal)},
+      {"final_pose", pose_to_json(r.final_pose)},
+      {"plans", plans},
+      {"actions", actions}};
 }
 
 std::string write_plan_pngs(const TaskProblem& task, const SolveResult& r,
@@ -149,8 +151,8 @@ std::string write_plan_pngs(const TaskProblem& task, const SolveResult& r,
   std::vector<uint8_t> all;
   int width = panels[0].width, height = 0;
   for (size_t i = 0; i < panels.size(); ++i) {
-    const WriteStatus s = write_rgb_png(directory + "/" + names[i], panels[i].width,
-                                        panels[i].height, panels[i].rgb);
+    const WriteStatus s =
+        write_rgb_png(directory + "/" + names[i], panels[i].width, panels[i].height, panels[i].rgb);
     if (!s.ok) return s.message;
     if (panels[i].width != width) continue;
     all.insert(all.end(), panels[i].rgb.begin(), panels[i].rgb.end());

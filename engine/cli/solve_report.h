@@ -11,8 +11,7 @@ namespace shelfplan::cli {
 
 void print_task_header(const TaskProblem& task, const std::string& method);
 void print_solve_summary(const TaskProblem& task, const SolveResult& r);
-nlohmann::json solve_json(const TaskProblem& task, const std::string& method,
-                          const SolveResult& r);
+nlohmann::json solve_json(const TaskProblem& task, const std::string& method, const SolveResult& r);
 // Panels like the reference's figures 14-15: the start with the goal outline, each executed
 // action mid-way with its subgoal outline, the reached pose with the goal outline; each as
 // NN_*.png plus all stacked in plan.png. Returns "" or why writing failed.

@@ -6,8 +6,8 @@ const std::vector<Method>& methods() {
   static const std::vector<Method> all = {
       {"ours", "learned preconditions, subgoal transitions, both skills, replanning", "learned"},
       {"no-pc", "no preconditions (p = 1), both skills, replanning", "always"},
-      {"only-pick-place", "learned preconditions, pick-and-place only", "learned", "subgoal",
-       false, true},
+      {"only-pick-place", "learned preconditions, pick-and-place only", "learned", "subgoal", false,
+       true},
       {"no-replan", "learned preconditions, the first plan executed open loop", "learned",
        "subgoal", true, true, false},
       {"est-primitive", "preconditions simulated on the perceived primitive", "est-primitive"},

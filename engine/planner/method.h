@@ -10,10 +10,10 @@ namespace shelfplan {
 struct Method {
   std::string name;
   std::string description;
-  std::string scorer;                  // scorer registry name (engine/planner/scorer.h)
-  std::string transition = "subgoal";  // transition model registry name
+  std::string scorer;                   // scorer registry name (engine/planner/scorer.h)
+  std::string transition = "subgoal";   // transition model registry name
   bool hfvc = true, pick_place = true;  // skills the planner may use
-  bool replan = true;  // false: execute the whole first plan open loop, then stop
+  bool replan = true;                   // false: execute the whole first plan open loop, then stop
 };
 
 const std::vector<Method>& methods();

@@ -19,10 +19,14 @@ const std::vector<PlannerEntry>& registry() {
 
 const char* to_string(PlanStatus s) {
   switch (s) {
-    case PlanStatus::kFound: return "found";
-    case PlanStatus::kNoPlan: return "no_plan";
-    case PlanStatus::kBudgetExhausted: return "budget_exhausted";
-    case PlanStatus::kError: return "error";
+    case PlanStatus::kFound:
+      return "found";
+    case PlanStatus::kNoPlan:
+      return "no_plan";
+    case PlanStatus::kBudgetExhausted:
+      return "budget_exhausted";
+    case PlanStatus::kError:
+      return "error";
   }
   return "?";
 }

@@ -36,7 +36,7 @@ const char* to_string(PlanStatus s);  // "found", "no_plan", "budget_exhausted",
 
 struct PlannedStep {
   Action action;
-  double p = 1;                     // predicted precondition probability
+  double p = 1;                       // predicted precondition probability
   Pose predicted = Pose::Identity();  // the transition model's pose after the action
 };
 

@@ -15,8 +15,8 @@ namespace shelfplan {
 
 struct PlanningState {
   Primitive primitive;
-  Pose pose = Pose::Identity();                    // world pose of the (perceived) primitive
-  std::vector<Eigen::Vector3d> object_points;      // world, segmented object points
+  Pose pose = Pose::Identity();                     // world pose of the (perceived) primitive
+  std::vector<Eigen::Vector3d> object_points;       // world, segmented object points
   std::vector<Eigen::Vector3d> environment_points;  // world, shelf points (a subsample)
   std::vector<SegmentLabel> environment_labels;     // perceived shelf part of each
   std::vector<Plane> planes;                        // perceived shelf planes (into free space)

@@ -47,9 +47,12 @@ std::string fmt(const char* format, double a, double b = 0, double c = 0) {
 
 const char* to_string(SolveStatus s) {
   switch (s) {
-    case SolveStatus::kSolved: return "solved";
-    case SolveStatus::kNotSolved: return "not_solved";
-    case SolveStatus::kSetupError: return "setup_error";
+    case SolveStatus::kSolved:
+      return "solved";
+    case SolveStatus::kNotSolved:
+      return "not_solved";
+    case SolveStatus::kSetupError:
+      return "setup_error";
   }
   return "?";
 }
@@ -79,8 +82,10 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
   sc.seed = options.seed;
   std::unique_ptr<Scorer> scorer;
   std::unique_ptr<TransitionModel> transition;
-  if (!method) error = "unknown method '" + options.method + "'";
-  else if (!planner) error = "unknown planner '" + options.planner + "'";
+  if (!method)
+    error = "unknown method '" + options.method + "'";
+  else if (!planner)
+    error = "unknown planner '" + options.planner + "'";
   else if (!(scorer = make_scorer(method->scorer, sc, &error))) {
   } else {
     transition = make_transition_model(method->transition, {options.model_path}, &error);
@@ -121,12 +126,13 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
       break;
     }
     say("  perceive  " + seen.message);
-    const Pose goal = goal_in_perceived_frame(task.object.primitive, task.goal, seen.state.primitive);
-    PlanningProblem problem{seen.state,
-                            GoalTest{seen.state.primitive, goal,
-                                     task.planner.goal_position_tolerance,
-                                     task.planner.goal_rotation_tolerance},
-                            &filtered, scorer.get(), transition.get()};
+    const Pose goal =
+        goal_in_perceived_frame(task.object.primitive, task.goal, seen.state.primitive);
+    PlanningProblem problem{
+        seen.state,
+        GoalTest{seen.state.primitive, goal, task.planner.goal_position_tolerance,
+                 task.planner.goal_rotation_tolerance},
+        &filtered, scorer.get(), transition.get()};
     if (problem.goal.reached(seen.state.pose)) {
       result.message = "the perceived object passes the goal test";
       break;
@@ -134,11 +140,18 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
     po.seed = options.seed + 104729 * round;
     const PlanResult plan = planner->plan(problem, po);
     result.plan_time_s += plan.time_s;
-    PlanRecord pr{round,          plan.status,   plan.message,
-                  plan.expansions, plan.generated, plan.kept,
+    PlanRecord pr{round,
+                  plan.status,
+                  plan.message,
+                  plan.expansions,
+                  plan.generated,
+                  plan.kept,
                   static_cast<int>(plan.steps.size()),
-                  plan.best_p,    plan.steps.empty() ? 0.0 : plan.steps[0].p,
-                  plan.time_s,    seen.errors.position_mm, seen.errors.rotation_deg};
+                  plan.best_p,
+                  plan.steps.empty() ? 0.0 : plan.steps[0].p,
+                  plan.time_s,
+                  seen.errors.position_mm,
+                  seen.errors.rotation_deg};
     result.plans.push_back(pr);
     say(fmt("  plan      %.2f s, ", plan.time_s) + std::to_string(plan.expansions) +
         " nodes expanded, " + std::to_string(plan.generated) + " parameters, " +
@@ -162,13 +175,12 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
       // Every action starts from the ready posture, as every data-generation execution does:
       // after a fault the arm may be left pressed against the shelf.
       world.set_robot_configuration(panda_ready_posture());
-      say(std::string("  execute   ") + to_string(step.action.kind) + " " + to_string(step.action.type) +
-          fmt(" (p %.2f)", step.p));
+      say(std::string("  execute   ") + to_string(step.action.kind) + " " +
+          to_string(step.action.type) + fmt(" (p %.2f)", step.p));
       // The parameter is written in the perceived object frame: the simulator's frame may
       // label the axes otherwise (engine/skills rebase_parameter keeps the world geometry).
-      rec.outcome = execute_action(
-          world, rebase_parameter(step.action, from, world.object_pose()),
-          options.skill, options.record_logs ? &rec.log : nullptr);
+      rec.outcome = execute_action(world, rebase_parameter(step.action, from, world.object_pose()),
+                                   options.skill, options.record_logs ? &rec.log : nullptr);
       const PoseError e = truth_goal.error(world.object_pose());
       say(std::string("            ") + to_string(rec.outcome.status) +
           (rec.outcome.preconditions_satisfied ? ", preconditions satisfied"

@@ -19,8 +19,8 @@ namespace shelfplan {
 struct SolveOptions {
   std::string method = "ours";
   std::string planner = "rta-star";
-  std::string model_path;  // learned scorer / dyn transition model
-  int max_actions = 10;    // executed actions before giving up
+  std::string model_path;     // learned scorer / dyn transition model
+  int max_actions = 10;       // executed actions before giving up
   double time_limit_s = 900;  // wall clock for the whole loop (checked between actions)
   double softmax_temperature = 0.1;
   uint64_t seed = 0;
@@ -31,7 +31,7 @@ struct SolveOptions {
 struct ActionRecord {
   int round = 0;
   Action action;
-  double p = 1;                  // predicted
+  double p = 1;  // predicted
   Pose predicted = Pose::Identity();
   Pose before = Pose::Identity();  // ground truth before and after
   Outcome outcome;

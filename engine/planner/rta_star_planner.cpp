@@ -5,7 +5,8 @@
 // (d + 0.5 theta); heuristic: p * D(child, goal) + (1 - p) * 1, with p the incoming action's
 // predicted probability. The search stops at the first generated node that passes the goal
 // test. When the expansions or the time run out first, the path to the best open node is
-// returned (status budget_exhausted): the generated node with the smallest f: real-time search commits to its first action anyway.
+// returned (status budget_exhausted): the generated node with the smallest f: real-time search
+// commits to its first action anyway.
 #include <algorithm>
 #include <chrono>
 #include <queue>
@@ -34,9 +35,8 @@ class RtaStarPlanner : public Planner {
 
   PlanResult plan(const PlanningProblem& problem, const PlannerOptions& options) override {
     const Clock::time_point t0 = Clock::now();
-    const Clock::time_point deadline =
-        t0 + std::chrono::duration_cast<Clock::duration>(
-                 std::chrono::duration<double>(options.budget_s));
+    const Clock::time_point deadline = t0 + std::chrono::duration_cast<Clock::duration>(
+                                                std::chrono::duration<double>(options.budget_s));
     problem.scorer->set_deadline(deadline);
     std::mt19937_64 rng(options.seed);
     PlanResult result;
@@ -61,9 +61,8 @@ class RtaStarPlanner : public Planner {
                       std::to_string(result.expansions) + " expansions, no path to the goal",
                       best_open(open));
       if (Clock::now() > deadline)
-        return finish(PlanStatus::kBudgetExhausted, "planning budget of " +
-                                                        std::to_string(options.budget_s) +
-                                                        " s used up",
+        return finish(PlanStatus::kBudgetExhausted,
+                      "planning budget of " + std::to_string(options.budget_s) + " s used up",
                       best_open(open));
       const int id = open.top();
       open.pop();
@@ -79,16 +78,15 @@ class RtaStarPlanner : public Planner {
       for (int c : children) {
         if (problem.goal.reached(nodes_[c].state.pose))
           return finish(PlanStatus::kFound,
-                        "path to the goal of " + std::to_string(nodes_[c].depth) + " actions",
-                        c);
+                        "path to the goal of " + std::to_string(nodes_[c].depth) + " actions", c);
         open.push(c);
       }
     }
     return finish(PlanStatus::kNoPlan,
-                  nodes_.size() == 1 ? "no applicable action at the start"
-                                     : "every node within depth " +
-                                           std::to_string(options.max_depth) +
-                                           " expanded, none reaches the goal",
+                  nodes_.size() == 1
+                      ? "no applicable action at the start"
+                      : "every node within depth " + std::to_string(options.max_depth) +
+                            " expanded, none reaches the goal",
                   -1);
   }
 
@@ -136,8 +134,8 @@ class RtaStarPlanner : public Planner {
   }
 
   static bool score(const PlanningProblem& problem, const PlanningState& state,
-                    const std::vector<Action>& actions, std::vector<double>* p,
-                    PlanResult* result, std::string* error) {
+                    const std::vector<Action>& actions, std::vector<double>* p, PlanResult* result,
+                    std::string* error) {
     ScoreResult s = problem.scorer->score(state, actions);
     result->scored += static_cast<long>(actions.size());
     if (!s.ok || s.p.size() != actions.size()) {

@@ -6,12 +6,24 @@ namespace shelfplan {
 std::unique_ptr<Scorer> make_always_scorer(const ScorerConfig&, std::string*);
 std::unique_ptr<Scorer> make_est_primitive_scorer(const ScorerConfig&, std::string*);
 
+namespace {
+// Until optim/precondition's PreconditionModel is on main (learned_scorer.cpp then replaces
+// this): the method exists and fails with a reason.
+std::unique_ptr<Scorer> make_learned_unavailable(const ScorerConfig&, std::string* error) {
+  *error =
+      "learned scorer: no precondition model support in this build (optim/precondition's "
+      "PreconditionModel has not landed); use --method no-pc or est-primitive";
+  return nullptr;
+}
+}  // namespace
+
 const std::vector<ScorerEntry>& scorer_registry() {
   static const std::vector<ScorerEntry> entries = {
       {"always", "p = 1 for every parameter (the No-PC baseline)", &make_always_scorer},
       {"est-primitive",
        "simulates each parameter in a Bullet world rebuilt from the perceived primitive",
        &make_est_primitive_scorer},
+      {"learned", "the learned precondition model (optim/precondition)", &make_learned_unavailable},
   };
   return entries;
 }

@@ -15,7 +15,7 @@ namespace shelfplan {
 namespace {
 
 struct GoalStepLimits {
-  double max_translation_factor = 1.5;  // x the object's largest world bounding-box extent
+  double max_translation_factor = 1.5;      // x the object's largest world bounding-box extent
   double max_rotation = 35.0 * M_PI / 180;  // rad (the planar subgoals rotate by 30 deg)
 };
 
@@ -47,8 +47,7 @@ class SkillActionGenerator : public ActionGenerator {
     world_bounds(ctx.primitive, ctx.object_pose, &lo, &hi);
     const double step = limits_.max_translation_factor * (hi - lo).head<2>().maxCoeff();
     if ((goal.translation() - ctx.object_pose.translation()).norm() > step) return;
-    if (rotation_angle(ctx.object_pose.linear().transpose() * goal.linear()) >
-        limits_.max_rotation)
+    if (rotation_angle(ctx.object_pose.linear().transpose() * goal.linear()) > limits_.max_rotation)
       return;
     std::set<int> contacts;
     const size_t n = out->size();

@@ -103,7 +103,9 @@ std::vector<SuiteTask> generate_suite(uint64_t seed, int count, const SuiteOptio
     const Eigen::Vector3d scale = random_scale(e.primitive.type, rng, o.scale_lo, o.scale_hi);
     const Primitive prim = scaled(e.primitive, scale);
     const std::vector<std::string> stables = prim.stable_pose_names();
-    auto pick = [&] { return stables[std::uniform_int_distribution<size_t>(0, stables.size() - 1)(rng)]; };
+    auto pick = [&] {
+      return stables[std::uniform_int_distribution<size_t>(0, stables.size() - 1)(rng)];
+    };
     const std::string s0 = pick();
     const bool same = u(rng) < o.same_stable_pose_probability;
     std::string s1 = s0;
@@ -113,7 +115,8 @@ std::vector<SuiteTask> generate_suite(uint64_t seed, int count, const SuiteOptio
     if (!draw_placement(shelf, prim, s0, u(rng) < o.near_wall_probability, o, rng, &start) ||
         !draw_placement(shelf, prim, s1, u(rng) < o.near_wall_probability, o, rng, &goal))
       continue;
-    const Pose ps = placement_pose(prim, start.placement), pg = placement_pose(prim, goal.placement);
+    const Pose ps = placement_pose(prim, start.placement),
+               pg = placement_pose(prim, goal.placement);
     const PoseError d = symmetric_pose_error(prim, ps, pg);
     if (d.position + 0.5 * d.rotation < o.min_start_goal_distance) continue;
     const std::string scenario = std::string(start.near_wall ? "wall" : "middle") + "->" +
@@ -126,8 +129,8 @@ std::vector<SuiteTask> generate_suite(uint64_t seed, int count, const SuiteOptio
     t.tags = {scenario, same_stable ? "same-stable-pose" : "different-stable-pose"};
     std::string y = "# Drawn by `shelfplan suite --seed " + std::to_string(seed) + "`.\n";
     y += "name: suite-" + std::to_string(seed) + "-" + name + "\n";
-    y += "description: " + e.name + " scaled " + vec(scale) + ", " + scenario + ", " + s0 +
-         " -> " + s1 + "\n";
+    y += "description: " + e.name + " scaled " + vec(scale) + ", " + scenario + ", " + s0 + " -> " +
+         s1 + "\n";
     y += "tags: [" + t.tags[0] + ", " + t.tags[1] + "]\n";
     y += "shelf:\n  type: " + type + "\nobject:\n  catalogue: " + e.name +
          "\n  scale: " + vec(scale) + "\n";

@@ -19,8 +19,8 @@ struct SuiteOptions {
   double middle_margin = 0.06;            // m: a "middle" placement keeps this from every wall
   double min_start_goal_distance = 0.05;  // m + 0.5 rad (D): start and goal really differ
   // Shelf types with at least one wall ("floor" has none: nothing to be near).
-  std::vector<std::string> shelf_types{"full", "no_top", "back", "corner_left", "corner_right",
-                                       "sides"};
+  std::vector<std::string> shelf_types{"full",        "no_top",       "back",
+                                       "corner_left", "corner_right", "sides"};
 };
 
 struct SuiteTask {

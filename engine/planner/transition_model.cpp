@@ -6,7 +6,8 @@ namespace {
 class SubgoalTransition : public TransitionModel {
  public:
   std::string name() const override { return "subgoal"; }
-  std::vector<Pose> predict(const PlanningState&, const std::vector<Action>& actions) const override {
+  std::vector<Pose> predict(const PlanningState&,
+                            const std::vector<Action>& actions) const override {
     std::vector<Pose> poses;
     poses.reserve(actions.size());
     for (const Action& a : actions) poses.push_back(a.subgoal);
@@ -23,9 +24,19 @@ std::unique_ptr<TransitionModel> make_subgoal(const TransitionConfig&, std::stri
   return std::make_unique<SubgoalTransition>();
 }
 
+// The learned reached-pose head (appendix D.4) is not wired in yet: the model target has no
+// dyn scoring API on main. Registered so that the method exists and fails with a reason.
+std::unique_ptr<TransitionModel> make_dyn(const TransitionConfig&, std::string* error) {
+  *error =
+      "transition model dyn: the learned dynamics head (optim/precondition, variant dyn) is not "
+      "available in this build";
+  return nullptr;
+}
+
 const std::vector<TransitionEntry>& registry() {
   static const std::vector<TransitionEntry> entries = {
       {"subgoal", &make_subgoal},
+      {"dyn", &make_dyn},
   };
   return entries;
 }

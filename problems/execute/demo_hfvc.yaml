@@ -1,5 +1,5 @@
 # Explicit HFVC skill parameters for `shelfplan execute` (docs/sim.md), for
-# problems/tasks/demo.yaml (gelatin box, yaw 90 deg: object +y points to world -x, the opening).
+# problems/tasks/gelatin_box_off_the_wall.yaml (gelatin box, yaw 90 deg: object +y points to world -x, the opening).
 # Contact points and normals are in the object frame; subgoal_offset is applied to the task's
 # start pose (translation in world axes).
 hfvc:

@@ -2,7 +2,7 @@
 # are PNG files (signature) of a plausible size, and a directory that cannot be made is bad input.
 set(dir ${OUT}/shelfplan_execute_png)
 file(REMOVE_RECURSE ${dir})
-execute_process(COMMAND ${EXE} execute ${SRC}/problems/tasks/demo.yaml --skill hfvc --param 1
+execute_process(COMMAND ${EXE} execute ${SRC}/problems/tasks/gelatin_box_off_the_wall.yaml --skill hfvc --param 1
                 --params ${SRC}/problems/execute/demo_hfvc.yaml --png ${dir} --png-period 1.0 --quiet
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
@@ -24,7 +24,7 @@ foreach(f IN LISTS frames)
   endif()
 endforeach()
 file(REMOVE_RECURSE ${dir})
-execute_process(COMMAND ${EXE} execute ${SRC}/problems/tasks/demo.yaml --skill hfvc --param 1
+execute_process(COMMAND ${EXE} execute ${SRC}/problems/tasks/gelatin_box_off_the_wall.yaml --skill hfvc --param 1
                 --params ${SRC}/problems/execute/demo_hfvc.yaml --png /proc/no/such/dir --quiet
                 RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
 if(NOT rc EQUAL 2)

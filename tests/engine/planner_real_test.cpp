@@ -3,9 +3,9 @@
 // shelf, the goal 6 cm to the side in the same stable pose.
 #include <gtest/gtest.h>
 
+#include "engine/planner/goal_frame.h"
 #include "engine/planner/perceive_state.h"
 #include "engine/planner/planner.h"
-#include "engine/planner/goal_frame.h"
 #include "engine/planner/skill_action_generator.h"
 #include "engine/task_problem.h"
 

@@ -29,7 +29,8 @@ Action move_action(const Pose& from, const Eigen::Vector3d& delta, const std::st
 // subgoal, different "contact"), plus optionally a direct move to the goal.
 class GridGenerator : public ActionGenerator {
  public:
-  GridGenerator(double step, int contacts, bool direct) : step_(step), contacts_(contacts), direct_(direct) {}
+  GridGenerator(double step, int contacts, bool direct)
+      : step_(step), contacts_(contacts), direct_(direct) {}
   std::vector<Action> generate(const PlanningState& s, const Pose& goal) const override {
     std::vector<Action> out;
     const Eigen::Vector3d d[4] = {{step_, 0, 0}, {-step_, 0, 0}, {0, step_, 0}, {0, -step_, 0}};
@@ -194,7 +195,8 @@ TEST(Planner, StartAtTheGoalNeedsNoAction) {
   GridGenerator gen(0.05, 1, false);
   LabelScorer scorer;
   // 1 cm and 180 deg about z away: within tolerance thanks to the box's symmetry.
-  Pose goal = make_pose({0.01, 0, 0.05}, Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix());
+  Pose goal = make_pose({0.01, 0, 0.05},
+                        Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix());
   Fixture f(gen, scorer, goal);
   const PlanResult r = f.planner->plan(f.problem, {});
   EXPECT_EQ(r.status, PlanStatus::kFound);

@@ -59,7 +59,7 @@ TEST(HfvcSkill, ACallersPoseEstimatorIsUsedAtItsPeriod) {
 }
 
 TEST(HfvcSkill, TopContactSlideDragsABoxAlongTheWall) {
-  // problems/tasks/demo.yaml: a gelatin box standing 1 mm from the left wall, yaw 90 deg; its
+  // problems/tasks/gelatin_box_off_the_wall.yaml: a gelatin box standing 1 mm from the left wall, yaw 90 deg; its
   // parameter "top-slide-to-the-front" presses on the top face and drags it 5 cm to the front.
   WorldSpec spec = standard_world_spec();
   const auto gelatin = find_catalogue_entry("gelatin_box");
