@@ -6,16 +6,7 @@ namespace shelfplan {
 std::unique_ptr<Scorer> make_always_scorer(const ScorerConfig&, std::string*);
 std::unique_ptr<Scorer> make_est_primitive_scorer(const ScorerConfig&, std::string*);
 
-namespace {
-// Until optim/precondition's PreconditionModel is on main (learned_scorer.cpp then replaces
-// this): the method exists and fails with a reason.
-std::unique_ptr<Scorer> make_learned_unavailable(const ScorerConfig&, std::string* error) {
-  *error =
-      "learned scorer: no precondition model support in this build (optim/precondition's "
-      "PreconditionModel has not landed); use --method no-pc or est-primitive";
-  return nullptr;
-}
-}  // namespace
+std::unique_ptr<Scorer> make_learned_scorer(const ScorerConfig&, std::string*);
 
 const std::vector<ScorerEntry>& scorer_registry() {
   static const std::vector<ScorerEntry> entries = {
@@ -23,7 +14,7 @@ const std::vector<ScorerEntry>& scorer_registry() {
       {"est-primitive",
        "simulates each parameter in a Bullet world rebuilt from the perceived primitive",
        &make_est_primitive_scorer},
-      {"learned", "the learned precondition model (optim/precondition)", &make_learned_unavailable},
+      {"learned", "the learned precondition model (optim/precondition)", &make_learned_scorer},
   };
   return entries;
 }

@@ -1,6 +1,6 @@
 # The default task (`bash scripts/demo.sh`): a sugar box in the middle of the shelf must move
 # 20 cm to the right and turn by 30 degrees. The planner finds the pick-and-place straight to the
-# goal among ~350 parameters (HFVC subgoals x contacts, grasps x placements), executes it in the
+# goal among ~220 parameters (HFVC subgoals x contacts, grasps x placements), executes it in the
 # Bullet simulator, perceives again and stops when the goal test passes (1.5 cm, 10 deg).
 # Why not the reference's wall task: see gelatin_box_off_the_wall.yaml. Schema: problems/README.md.
 name: demo-sugar-box-to-the-right
