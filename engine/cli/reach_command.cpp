@@ -42,8 +42,8 @@ std::string plot_kind(const ReachMap& map, ReachKind kind, const std::string& di
   std::ofstream g(script);
   g << "set terminal pngcairo size 640,480 font 'sans,11'\n"
     << "set output '" << png.string() << ".tmp'\n"
-    << "set title '" << title << ": " << to_string(kind) << " reachable on " << frac
-    << " of the cells where the object fits'\n"
+    << "set title '" << title << ": " << to_string(kind) << " on " << frac
+    << " of the cells (grey: object does not fit)' noenhanced\n"
     << "set xlabel 'y (m, left of the opening)'\nset ylabel 'x (m, into the shelf)'\n"
     << "set xrange [] reverse\nset size ratio -1\nunset colorbox\n"
     << "set palette defined (-1 '#bbbbbb', 0 '#d62728', 1 '#2ca02c')\nset cbrange [-1:1]\n"
