@@ -61,7 +61,7 @@ void store_cloud(const Observation& obs, const PerceptionResult& perceived, cons
 }
 
 ExecutionRecord execution_record(const SkillParameter& p, const Outcome& out, const Pose& offset,
-                                 const Primitive& truth, uint32_t row, int index) {
+                                 uint32_t row, int index) {
   ExecutionRecord e;
   e.scene = row;
   e.skill = to_string(p.kind);
@@ -84,7 +84,7 @@ ExecutionRecord execution_record(const SkillParameter& p, const Outcome& out, co
   // subgoal, so reached and subgoal poses compare directly.
   e.reached_pose = out.reached_pose * offset;
   e.add_to_subgoal = out.add_to_subgoal;
-  e.add_start_to_subgoal = add_distance(out.start_pose, out.subgoal, truth.model_points());
+  e.add_start_to_subgoal = out.add_start_to_subgoal;
   e.up_axis_angle = out.up_axis_angle;
   e.sim_time_s = out.sim_time_s;
   return e;
@@ -188,7 +188,7 @@ void generate_scene(const GenDataOptions& o, uint64_t scene_index, uint32_t row,
                             : execute_pick_place(world, run.pick_place, skill, pp);
     const int index = static_cast<int>(
         p.kind == SkillKind::kHfvc ? k : k - hfvc.size());  // within its skill's list
-    executions->push_back(execution_record(p, out, offset, scene.object.primitive, row, index));
+    executions->push_back(execution_record(p, out, offset, row, index));
     if (executed) executed();
   }
   t.execute_s = now_s() - t0;
