@@ -1,6 +1,9 @@
 #include "optim/quadratic_program.h"
 
+#include <Eigen/Cholesky>
+
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
@@ -79,6 +82,8 @@ std::string check_normalised(const QpData& d) {
       if (std::abs(d.P(i, j) - d.P(j, i)) > 1e-12 * scale)
         return "P is not symmetric: P(" + std::to_string(i) + "," + std::to_string(j) + ") != P(" +
                std::to_string(j) + "," + std::to_string(i) + ")";
+  if (std::string e = not_positive_semidefinite_reason(0.5 * (d.P + d.P.transpose())); !e.empty())
+    return e;
   if (std::string e = check_range(d.l, d.u, "l", "u"); !e.empty()) return e;
   if (std::string e = check_range(d.lb, d.ub, "lb", "ub"); !e.empty()) return e;
   for (size_t k = 0; k < d.cones.size(); ++k) {
@@ -101,6 +106,31 @@ std::string check_normalised(const QpData& d) {
 }
 
 }  // namespace
+
+// Relative tolerance of the PSD test: Maros–Meszaros' VALUES, whose P is given to 6 digits,
+// has an eigenvalue of about −1e-5·‖P‖ (P + 1e-6·I has no Cholesky factor, P + 1e-4·I has),
+// which is the rounding of its data, not a non-convex objective; −‖x‖² is −1·‖P‖.
+constexpr double kPsdTolerance = 1e-5;
+
+std::string not_positive_semidefinite_reason(const Eigen::MatrixXd& P) {
+  if (P.size() == 0) return "";
+  const double norm = P.cwiseAbs().rowwise().sum().maxCoeff();
+  const double tau = kPsdTolerance * std::max(1.0, norm);
+  char buf[160];
+  if (P.isDiagonal(0.0)) {  // the common case (weights, LPs): no factorisation needed
+    Eigen::Index k = 0;
+    const double least = P.diagonal().minCoeff(&k);
+    if (least >= -tau) return "";
+    std::snprintf(buf, sizeof buf, "P(%ld,%ld) = %.6g < 0", static_cast<long>(k),
+                  static_cast<long>(k), least);
+    return std::string("P is not positive semidefinite (the objective is not convex): ") + buf;
+  }
+  Eigen::MatrixXd shifted = P;
+  shifted.diagonal().array() += tau;
+  if (Eigen::LLT<Eigen::MatrixXd>(shifted).info() == Eigen::Success) return "";
+  std::snprintf(buf, sizeof buf, "P + %.3g I has no Cholesky factor", tau);
+  return std::string("P is not positive semidefinite (the objective is not convex): ") + buf;
+}
 
 std::string QuadraticProgram::check(const QpData& data) {
   return check_normalised(normalised(data));

@@ -7,7 +7,8 @@
 //               ‖Gᵢx + hᵢ‖₂ ≤ cᵢᵀx + dᵢ           (optional second-order cones)
 //
 // QpData is the plain description; QuadraticProgram is a checked, immutable copy: dimensions
-// agree, P is symmetric, every number is finite except infinite bounds, l ≤ u, lb ≤ ub.
+// agree, P is symmetric positive semidefinite (within a tolerance), every number is finite except
+// infinite bounds, l ≤ u, lb ≤ ub.
 #include <Eigen/Core>
 #include <limits>
 #include <optional>
@@ -27,14 +28,20 @@ struct SecondOrderCone {
 
 struct QpData {
   std::string name;
-  Eigen::MatrixXd P;  // n × n, symmetric positive semidefinite
-  Eigen::VectorXd q;  // n
-  double r = 0;       // objective constant
-  Eigen::MatrixXd A;  // m × n
+  Eigen::MatrixXd P;       // n × n, symmetric positive semidefinite
+  Eigen::VectorXd q;       // n
+  double r = 0;            // objective constant
+  Eigen::MatrixXd A;       // m × n
   Eigen::VectorXd l, u;    // m
   Eigen::VectorXd lb, ub;  // n (empty = unbounded)
   std::vector<SecondOrderCone> cones;
 };
+
+// Why the symmetric P is not positive semidefinite ("" when it is): P + τI must have a
+// Cholesky factor, τ = 1e-5 · max(1, ‖P‖∞) (the rounding of
+// 6-digit data, see the .cpp). Every backend assumes convexity; a non-convex P
+// made several report "solved" at a maximum.
+std::string not_positive_semidefinite_reason(const Eigen::MatrixXd& P);
 
 class QuadraticProgram {
  public:

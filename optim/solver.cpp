@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 
 namespace shelfplan {
@@ -40,12 +41,32 @@ void project_duals(const QuadraticProgram& qp, SolverResult& r) {
   zero_infinite_sides(qp.lb(), qp.ub(), r.z);
 }
 
+// The structural check of every backend's "solved": the point must meet the acceptance
+// tolerance by shelfplan's own residuals (qpbenchmark's rule), else it is kInaccurate.
+void check_claim(double tolerance, SolverResult& r) {
+  const QpResiduals& res = r.residuals;
+  const bool finite_point = r.x.size() > 0 && r.x.allFinite() && std::isfinite(r.objective);
+  if (finite_point && res.primal <= tolerance && res.dual <= tolerance && res.gap <= tolerance)
+    return;
+  char buf[256];
+  if (!finite_point)
+    std::snprintf(buf, sizeof buf, "; shelfplan's check: no finite point or objective");
+  else
+    std::snprintf(buf, sizeof buf,
+                  "; shelfplan's check: primal %.3g, dual %.3g, gap %.3g, tolerance %.3g",
+                  res.primal, res.dual, res.gap, tolerance);
+  r.status = SolverStatus::kInaccurate;
+  r.message += std::string(" (the backend said solved") + buf + ")";
+}
+
 }  // namespace
 
 const char* to_string(SolverStatus status) {
   switch (status) {
     case SolverStatus::kSolved:
       return "solved";
+    case SolverStatus::kInaccurate:
+      return "inaccurate";
     case SolverStatus::kInfeasible:
       return "infeasible";
     case SolverStatus::kUnbounded:
@@ -100,6 +121,24 @@ QpResiduals compute_residuals(const QuadraticProgram& qp, const Eigen::VectorXd&
   return res;
 }
 
+std::string invalid_options_reason(const SolverOptions& o) {
+  if (!(std::isfinite(o.tolerance) && o.tolerance > 0))
+    return "tolerance must be a finite number > 0, got " + std::to_string(o.tolerance);
+  if (!(o.accept_tolerance == 0 || (std::isfinite(o.accept_tolerance) && o.accept_tolerance > 0)))
+    return "accept_tolerance must be 0 (= tolerance) or a finite number > 0, got " +
+           std::to_string(o.accept_tolerance);
+  if (!(o.time_limit_s > 0))  // NaN fails too
+    return "time limit must be > 0 s (or infinite), got " + std::to_string(o.time_limit_s);
+  if (o.max_iterations < 1)
+    return "max_iterations must be >= 1, got " + std::to_string(o.max_iterations);
+  if (o.warm_start_x && !o.warm_start_x->allFinite()) return "warm start x is not finite";
+  return "";
+}
+
+double acceptance_tolerance(const SolverOptions& o) {
+  return o.accept_tolerance > 0 ? o.accept_tolerance : o.tolerance;
+}
+
 std::string Solver::unsupported_reason(const QuadraticProgram& qp) const {
   const SolverCapabilities caps = capabilities();
   if (qp.has_cones() && !caps.cones) return name() + " does not take second-order cones";
@@ -116,7 +155,9 @@ std::string Solver::unsupported_reason(const QuadraticProgram& qp) const {
 SolverResult Solver::solve(const QuadraticProgram& qp, const SolverOptions& options) const {
   SolverResult result;
   std::string reason;
-  if (!available()) reason = name() + " is not available in this build";
+  if (std::string bad = invalid_options_reason(options); !bad.empty())
+    reason = "invalid solver options: " + bad;
+  if (reason.empty() && !available()) reason = name() + " is not available in this build";
   if (reason.empty()) reason = unsupported_reason(qp);
   if (!reason.empty()) {
     result.solver = name();
@@ -144,6 +185,7 @@ SolverResult Solver::solve(const QuadraticProgram& qp, const SolverOptions& opti
         compute_residuals(qp, result.x, result.has_duals ? &result.y : nullptr,
                           result.has_duals ? &result.z : nullptr, &result.cone_duals);
   }
+  if (result.status == SolverStatus::kSolved) check_claim(acceptance_tolerance(options), result);
   return result;
 }
 

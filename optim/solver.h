@@ -17,6 +17,9 @@ namespace shelfplan {
 
 enum class SolverStatus {
   kSolved,
+  // The backend said solved, but shelfplan's own primal, dual or gap residual misses the
+  // acceptance tolerance (Solver::solve downgrades it; the residuals are in the message).
+  kInaccurate,
   kInfeasible,
   kUnbounded,
   kIterationLimit,
@@ -24,8 +27,8 @@ enum class SolverStatus {
   kNumericalError,
   kUnsupported,
 };
-// "solved", "infeasible", "unbounded", "iteration_limit", "time_limit", "numerical_error",
-// "unsupported" — the strings of the JSON outputs.
+// "solved", "inaccurate", "infeasible", "unbounded", "iteration_limit", "time_limit",
+// "numerical_error", "unsupported" — the strings of the JSON outputs.
 const char* to_string(SolverStatus status);
 
 struct SolverCapabilities {
@@ -48,12 +51,21 @@ struct SolverCapabilities {
 
 struct SolverOptions {
   double tolerance = 1e-8;  // feasibility / optimality tolerance handed to the backend
-  double time_limit_s = kInf;
-  int max_iterations = 10000;
+  // What a "solved" answer must meet: shelfplan's primal, dual and gap residuals (absolute,
+  // compute_residuals) all ≤ it, else Solver::solve reports kInaccurate. 0 = `tolerance`.
+  // Callers that ask a backend for more than they need (bench-solvers asks for a tenth) set it.
+  double accept_tolerance = 0;
+  double time_limit_s = kInf;  // > 0; +inf = none
+  int max_iterations = 10000;  // ≥ 1
   bool verbose = false;
   std::optional<Eigen::VectorXd> warm_start_x;
   std::map<std::string, std::string> backend;  // backend-specific "key=value" settings
 };
+
+// Why `options` are not usable ("" when they are): tolerance finite and > 0, accept_tolerance
+// 0 or finite and > 0, time limit > 0 (+inf allowed), max_iterations ≥ 1.
+std::string invalid_options_reason(const SolverOptions& options);
+double acceptance_tolerance(const SolverOptions& options);
 
 // Residuals computed by shelfplan from x, y, z, never taken from the backend.
 struct QpResiduals {
@@ -99,8 +111,10 @@ class Solver {
   // backend-specific limits (for example Ceres: least-squares objectives only).
   virtual std::string unsupported_reason(const QuadraticProgram& qp) const;
 
-  // Checks support (returns kUnsupported with the reason, never drops a constraint), times the
-  // backend, computes objective and residuals itself.
+  // Checks the options and support (returns kUnsupported with the reason, never drops a
+  // constraint), times the backend, computes objective and residuals itself, and downgrades a
+  // backend's kSolved to kInaccurate when those residuals miss acceptance_tolerance(options):
+  // no backend can claim "solved" at a point shelfplan's own check rejects.
   SolverResult solve(const QuadraticProgram& qp, const SolverOptions& options = {}) const;
 
  protected:

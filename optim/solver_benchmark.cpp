@@ -75,9 +75,9 @@ nlohmann::json run_pair(const QuadraticProgram& qp, const Solver& solver,
 
 SolverStatus status_from_string(const std::string& s) {
   for (SolverStatus st :
-       {SolverStatus::kSolved, SolverStatus::kInfeasible, SolverStatus::kUnbounded,
-        SolverStatus::kIterationLimit, SolverStatus::kTimeLimit, SolverStatus::kNumericalError,
-        SolverStatus::kUnsupported})
+       {SolverStatus::kSolved, SolverStatus::kInaccurate, SolverStatus::kInfeasible,
+        SolverStatus::kUnbounded, SolverStatus::kIterationLimit, SolverStatus::kTimeLimit,
+        SolverStatus::kNumericalError, SolverStatus::kUnsupported})
     if (s == to_string(st)) return st;
   return SolverStatus::kNumericalError;
 }
@@ -166,9 +166,7 @@ std::string format_time(double s) {
 
 std::string cell(const BenchmarkRecord& r) {
   if (r.success) return "ok " + format_time(r.median_time_s);
-  std::string s = to_string(r.status);
-  if (r.status == SolverStatus::kSolved) s = "inaccurate";  // solved, residuals above tol
-  return s;
+  return to_string(r.status);  // kInaccurate: the backend said solved, the residuals disagree
 }
 
 }  // namespace
@@ -269,7 +267,11 @@ BenchmarkReport run_benchmark(const std::vector<BenchmarkProblem>& problems,
 
   SolverOptions so;
   so.tolerance = options.solver_tolerance > 0 ? options.solver_tolerance : options.tolerance / 10;
+  so.accept_tolerance = options.tolerance;  // the success criterion below, applied by solve()
   so.time_limit_s = options.time_limit_s;
+  if (std::string bad = invalid_options_reason(so); !bad.empty())
+    throw std::invalid_argument("bench-solvers: " + bad);
+  if (options.repeat < 1) throw std::invalid_argument("bench-solvers: repeat must be >= 1");
   const double deadline = std::max(1, options.repeat) * (1.2 * options.time_limit_s + 2);
   const size_t total = problems.size() * solvers.size();
   size_t k = 0;

@@ -1,5 +1,6 @@
 // `shelfplan bench-solvers PATH...`: accuracy and timing of every backend on a set of QP files
 // (the logic is optim/solver_benchmark.h; this command parses and prints).
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -36,8 +37,14 @@ class BenchSolversCommand : public Command {
   }
 
   int run(const CommonOptions& common) override {
-    if (!(options_.tolerance > 0)) throw InputError("", 0, 0, "--tolerance", "must be > 0");
-    if (!(options_.time_limit_s > 0)) throw InputError("", 0, 0, "--time-limit", "must be > 0");
+    // NaN fails every comparison, so each test is written to reject it.
+    if (!(std::isfinite(options_.tolerance) && options_.tolerance > 0))
+      throw InputError("", 0, 0, "--tolerance", "must be a finite number > 0");
+    if (!(options_.solver_tolerance == 0 ||
+          (std::isfinite(options_.solver_tolerance) && options_.solver_tolerance > 0)))
+      throw InputError("", 0, 0, "--solver-tolerance", "must be a finite number > 0");
+    if (!(std::isfinite(options_.time_limit_s) && options_.time_limit_s > 0))
+      throw InputError("", 0, 0, "--time-limit", "must be a finite number of seconds > 0");
     if (!common.solver.empty() && solvers_.empty()) solvers_ = {common.solver};
     options_.solvers = solvers_;
     options_.isolate = !no_isolate_;

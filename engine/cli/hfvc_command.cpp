@@ -134,6 +134,13 @@ class HfvcCommandLine : public Command {
       std::printf("  %-6s %-10s at %s  lambda %s N\n", k.plane.c_str(), to_string(k.mode),
                   vec_text(k.world_point, "%7.4f").c_str(), vec_text(k.lambda, "%8.4f").c_str());
     }
+    if (d.well_posed_rank > 0) {
+      std::printf("well-posed   %s (rank [N; 0 T_v] = %d of 12)\n", d.well_posed ? "yes" : "no",
+                  d.well_posed_rank);
+      for (const Eigen::VectorXd& v : d.free_motions)
+        std::printf("  free motion v_o %s  v_h %s\n", vec_text(v.head(6), "%7.3f").c_str(),
+                    vec_text(v.tail(6), "%7.3f").c_str());
+    }
     std::printf("residuals    velocity %.2e  wrench %.2e  hand %.2e  cone %.2e\n",
                 d.velocity_residual, d.wrench_residual, d.hand_residual, d.max_cone_violation);
     std::printf(

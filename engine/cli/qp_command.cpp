@@ -18,7 +18,9 @@ class QpCommand : public Command {
  public:
   void configure(CLI::App& app) override {
     app.add_option("file", path_, "QP file (.qps/.QPS or .yaml)")->required();
-    app.add_option("--tolerance", options_.tolerance, "Tolerance handed to the backend")
+    app.add_option("--tolerance", options_.tolerance,
+                   "Tolerance handed to the backend; a 'solved' answer whose residuals miss it is "
+                   "reported 'inaccurate' (exit 1)")
         ->capture_default_str();
     app.add_option("--time-limit", options_.time_limit_s, "Time limit in seconds");
     app.add_option("--max-iterations", options_.max_iterations, "Iteration limit")
@@ -35,6 +37,7 @@ class QpCommand : public Command {
         throw InputError("", 0, 0, "--backend-option", "expected KEY=VALUE, got '" + kv + "'");
       options_.backend[kv.substr(0, eq)] = kv.substr(eq + 1);
     }
+    validate_options();
     const QpFile file = read_qp_file(path_);
     const Solver* solver = nullptr;
     try {
@@ -70,6 +73,17 @@ class QpCommand : public Command {
   }
 
  private:
+  // The solver layer refuses bad options too (as a status); here they are bad input, exit 2.
+  void validate_options() const {
+    if (!(std::isfinite(options_.tolerance) && options_.tolerance > 0))
+      throw InputError("", 0, 0, "--tolerance", "must be a finite number > 0");
+    if (!(options_.time_limit_s > 0))
+      throw InputError("", 0, 0, "--time-limit", "must be a number of seconds > 0");
+    if (options_.max_iterations < 1) throw InputError("", 0, 0, "--max-iterations", "must be >= 1");
+    if (std::string bad = invalid_options_reason(options_); !bad.empty())
+      throw InputError("", 0, 0, "", bad);
+  }
+
   std::string path_;
   SolverOptions options_;
   std::vector<std::string> backend_options_;

@@ -1,6 +1,7 @@
 #include "optim/hfvc/contacts.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "geometry/contact_grid.h"
 
@@ -87,6 +88,27 @@ Pose HandContact::object_from_hand() const {
   R.col(1) = z.cross(x);
   R.col(2) = z;
   return make_pose(point, R);
+}
+
+std::string hand_contact_obstruction(const HandContact& hand, const Pose& current,
+                                     const std::vector<Plane>& planes, double tolerance) {
+  const Pose world_from_hand = current * hand.object_from_hand();
+  const Eigen::Vector3d outward = current.linear() * hand.normal;
+  for (const Plane& plane : planes) {
+    if (outward.dot(plane.normal) > -0.5) continue;  // the face does not face this plane
+    for (const Eigen::Vector3d& p : hand.points()) {
+      const Eigen::Vector3d x = world_from_hand * p;
+      const double d = plane.signed_distance(x);
+      if (d > tolerance) continue;
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "the hand contact at (%.4f, %.4f, %.4f) m (world) is on a face that rests "
+                    "on the %s (%.1f mm from it, face normal into it): the hand cannot reach it",
+                    x.x(), x.y(), x.z(), plane.name.c_str(), 1e3 * d);
+      return buf;
+    }
+  }
+  return "";
 }
 
 }  // namespace shelfplan

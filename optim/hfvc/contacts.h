@@ -72,4 +72,11 @@ struct HandContact {
   Pose object_from_hand() const;
 };
 
+// Why the hand cannot touch the object there at `current` ("" when it can): a hand point lies
+// within `tolerance` of a shelf plane (or behind it) on a face whose outward normal points
+// into that plane (more than 60° from parallel), i.e. on a face that rests on the floor or
+// leans on a wall: the hand would have to be inside the shelf.
+std::string hand_contact_obstruction(const HandContact& hand, const Pose& current,
+                                     const std::vector<Plane>& planes, double tolerance);
+
 }  // namespace shelfplan

@@ -47,7 +47,8 @@ QpData build(const ForceQpProblem& pr, const ForceQpOptions& o, bool elastic,
   const bool pyramid = o.cone_model == ConeModel::kPyramid || elastic;
   const bool outer = elastic && o.cone_model == ConeModel::kSecondOrder;
   const int sides = outer ? o.elastic_outer_sides : pyramid ? o.pyramid_sides : 0;
-  const int m = 12 + (pyramid ? sides * cone_contacts : 0);
+  const bool bounded = K > 0 && std::isfinite(o.max_acceleration);
+  const int m = 12 + (pyramid ? sides * cone_contacts : 0) + (bounded ? 1 : 0);
   // The cost is ½‖λ − λ^des‖² (same minimiser as ‖λ − λ^des‖²): P = I on the forces, which is
   // exactly the initial Hessian of quasi-Newton backends such as SLSQP, so they converge in a
   // few iterations instead of learning a factor of 2.
@@ -143,6 +144,11 @@ QpData build(const ForceQpProblem& pr, const ForceQpOptions& o, bool elastic,
     qp.A.block<6, 1>(0, L.weights + k) = -pr.inertia * pr.generators[k];
     qp.lb(L.weights + k) = 0;
     qp.P(L.weights + k, L.weights + k) = w_reg;
+  }
+  if (bounded) {  // the last row: Σ w_k ≤ max_acceleration
+    qp.A.block(m - 1, L.weights, 1, K).setOnes();
+    qp.l(m - 1) = -kInf;
+    qp.u(m - 1) = o.max_acceleration;
   }
   if (elastic) {
     qp.A.block(0, L.slack, 12, 12).setIdentity();

@@ -15,6 +15,7 @@
 // is built as ½‖λ − λ^des‖² (the same minimiser). η and w get tiny regularisers: η is pinned by
 // Tᵀη = J_hᵀλ_h anyway, many weight vectors give the same a, and with them P is positive
 // definite, which dual active-set backends need; the w term also prefers the quasi-static a.
+#include <limits>
 #include <vector>
 
 #include "geometry/pose.h"
@@ -32,6 +33,12 @@ struct ForceQpOptions {
   double desired_normal_force = 1.0;  // N, λ^des per non-separating env contact
   double acceleration_half_angle = 0.17453292519943295;  // rad (10°) of the cone around v_o
   bool quasi_static = false;                             // a = 0 (no generators)
+  // Off by default (+inf): the quasi-dynamic model then admits any acceleration the forces
+  // produce (a pivot on floor friction 0.1 was "ok" with α = 8.3 rad/s²). When finite, the row
+  // Σ w_k ≤ max_acceleration bounds ‖a‖₂ of the 6-vector a = Σ w_k g_k (units m/s² and rad/s²
+  // mixed; the g_k are unit and within acceleration_half_angle of v̂, so the bound is tight to
+  // a factor cos(half angle)).
+  double max_acceleration = std::numeric_limits<double>::infinity();
   double weight_regularisation = 1e-6;  // ½ε‖w‖² on the acceleration-cone weights
   double eta_regularisation = 1e-6;     // ½ε‖η‖² (η is pinned by Tᵀη = J_hᵀλ_h)
   double elastic_weight = 1e-8;         // weight of the original cost in the elastic QP

@@ -36,6 +36,8 @@ nlohmann::json hfvc_command_to_json(const HfvcCommand& c) {
                         {"lambda", vec(k.lambda)}});
   }
   const HfvcDiagnostics& d = c.diagnostics;
+  nlohmann::json free_motions = nlohmann::json::array();
+  for (const Eigen::VectorXd& v : d.free_motions) free_motions.push_back(vec(v));
   return {
       {"status", to_string(c.status)},
       {"message", c.message},
@@ -60,6 +62,9 @@ nlohmann::json hfvc_command_to_json(const HfvcCommand& c) {
         {"speed_scale", number(d.speed_scale)},
         {"elastic_slack", number(d.elastic_slack)},
         {"force_objective", number(d.force_objective)},
+        {"well_posed", d.well_posed},
+        {"well_posed_rank", d.well_posed_rank},
+        {"free_motions", free_motions},
         {"time_s",
          {{"contacts", d.time_contacts_s},
           {"velocity_qp", d.time_velocity_qp_s},

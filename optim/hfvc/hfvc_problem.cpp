@@ -82,8 +82,12 @@ void read_options(const YamlMap& m, HfvcOptions* o) {
   o->force.quasi_static = m.boolean_or("quasi_static", o->force.quasi_static);
   o->parallel_tolerance =
       m.number_or("parallel_tolerance_deg", o->parallel_tolerance / kDeg, {0, 45}) * kDeg;
+  // w² multiplies the angular rows of the velocity QP: far outside [1e-3, 1e3] m/rad its
+  // square over- or underflows the QP's data (1e200 made P infinite).
   o->velocity.angular_weight =
-      m.number_or("angular_weight", o->velocity.angular_weight, Range::positive());
+      m.number_or("angular_weight", o->velocity.angular_weight, {1e-3, 1e3});
+  o->force.max_acceleration =
+      m.number_or("max_acceleration", o->force.max_acceleration, Range::positive());
   m.finish();
 }
 
@@ -138,6 +142,10 @@ HfvcProblemFile from_document(const YamlDocument& doc) {
     const std::string why = placement_violation(p.shelf, p.primitive, pose, kPoseTolerance);
     if (!why.empty()) root.map(which).fail("position", why);
   }
+  // The synthesis would report `unreachable`; in a problem file it is a mistake of the file.
+  const std::string blocked = hand_contact_obstruction(p.hand, p.current, p.shelf.planes(),
+                                                       f.options.contacts.contact_tolerance);
+  if (!blocked.empty()) root.map("hand").fail(p.hand.patch.empty() ? "point" : "patch", blocked);
   return f;
 }
 

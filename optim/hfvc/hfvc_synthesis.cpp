@@ -1,5 +1,7 @@
 #include "optim/hfvc/hfvc_synthesis.h"
 
+#include <Eigen/SVD>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -47,6 +49,45 @@ SolverOptions with_start(SolverOptions o, const Eigen::VectorXd& previous, Eigen
   return o;
 }
 
+// rank [N; 0 T_v] and the null space of that stack (Hou & Mason 2019, well-posedness).
+void check_well_posed(const Eigen::MatrixXd& N, const Eigen::MatrixXd& T_v, HfvcDiagnostics& d) {
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(N.rows() + T_v.rows(), 12);
+  M.topRows(N.rows()) = N;
+  M.bottomRightCorner(T_v.rows(), 6) = T_v;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeFullV);
+  const Eigen::VectorXd& sv = svd.singularValues();
+  const double cutoff = 1e-9 * std::max(1.0, sv.size() ? sv(0) : 0.0);
+  int rank = 0;
+  for (Eigen::Index k = 0; k < sv.size(); ++k)
+    if (sv(k) > cutoff) ++rank;
+  d.well_posed_rank = rank;
+  d.well_posed = rank == 12;
+  d.free_motions.clear();
+  for (int k = rank; k < 12; ++k) {
+    Eigen::VectorXd v = svd.matrixV().col(k);
+    // Sign convention: the largest entry positive, so the output is deterministic.
+    Eigen::Index i = 0;
+    v.cwiseAbs().maxCoeff(&i);
+    if (v(i) < 0) v = -v;
+    for (Eigen::Index j = 0; j < v.size(); ++j)
+      if (std::abs(v(j)) < 1e-12) v(j) = 0;
+    d.free_motions.push_back(v);
+  }
+}
+
+std::string free_motion_text(const HfvcDiagnostics& d) {
+  if (d.well_posed) return "";
+  std::string s =
+      "; not well-posed (Hou & Mason: rank [N; 0 T_v] = " + std::to_string(d.well_posed_rank) +
+      " < 12), free motion(s) [v_o; v_h] =";
+  for (const Eigen::VectorXd& v : d.free_motions) {
+    s += " [";
+    for (Eigen::Index j = 0; j < v.size(); ++j) s += (j ? " " : "") + fmt("%.3g", v(j));
+    s += "]";
+  }
+  return s;
+}
+
 }  // namespace
 
 const char* to_string(HfvcStatus status) {
@@ -59,6 +100,8 @@ const char* to_string(HfvcStatus status) {
       return "infeasible_force";
     case HfvcStatus::kSolverFailure:
       return "solver_failure";
+    case HfvcStatus::kUnreachable:
+      return "unreachable";
   }
   return "solver_failure";
 }
@@ -80,6 +123,19 @@ HfvcSynthesizer::HfvcSynthesizer(HfvcProblem problem, HfvcOptions options)
 }
 
 HfvcCommand HfvcSynthesizer::synthesize(const Pose& current) {
+  try {
+    return synthesize_step(current);
+  } catch (const std::invalid_argument& e) {
+    // A QP whose data the solver layer refuses (non-finite numbers from extreme options or
+    // poses): a failed synthesis with the reason, never an escaping exception.
+    HfvcCommand cmd;
+    cmd.status = HfvcStatus::kSolverFailure;
+    cmd.message = std::string("could not build the HFVC QPs: ") + e.what();
+    return cmd;
+  }
+}
+
+HfvcCommand HfvcSynthesizer::synthesize_step(const Pose& current) {
   const auto start = Clock::now();
   const HfvcOptions& o = options_;
   HfvcCommand cmd;
@@ -120,9 +176,16 @@ HfvcCommand HfvcSynthesizer::synthesize(const Pose& current) {
   auto finish = [&](HfvcStatus status, std::string message) -> HfvcCommand& {
     cmd.status = status;
     cmd.message = std::move(message);
+    if (diag.well_posed_rank > 0) cmd.message += free_motion_text(diag);  // once T is known
     diag.time_total_s = seconds_since(start);
     return cmd;
   };
+
+  // A hand on a face that rests on a shelf surface is inside the shelf: nothing to synthesise.
+  if (std::string why = hand_contact_obstruction(problem_.hand, current, problem_.shelf.planes(),
+                                                 o.contacts.contact_tolerance);
+      !why.empty())
+    return finish(HfvcStatus::kUnreachable, why);
 
   // --- velocity QP (1) -------------------------------------------------------------------
   t = Clock::now();
@@ -169,6 +232,7 @@ HfvcCommand HfvcSynthesizer::synthesize(const Pose& current) {
   cmd.n_v = 6 - dir.n_f;
   cmd.T = dir.T;
   cmd.eta_v = cmd.T.bottomRows(cmd.n_v) * cmd.v_h;
+  check_well_posed(N, cmd.T.bottomRows(cmd.n_v), diag);
   diag.time_force_direction_s = seconds_since(t);
 
   // --- force QP (2) ----------------------------------------------------------------------

@@ -60,13 +60,18 @@ struct HfvcOptions {
   static SolverOptions default_solver_options() {
     SolverOptions o;
     o.tolerance = 1e-9;
+    // A backend's "solved" must meet the solver layer's residual check at the tolerance of
+    // the physical checks (check_tolerance), not at the tighter one it is asked for.
+    o.accept_tolerance = 1e-6;
     o.max_iterations = 300;  // these QPs converge in tens of iterations when they converge
     return o;
   }
 };
 
-enum class HfvcStatus { kOk, kInfeasibleVelocity, kInfeasibleForce, kSolverFailure };
-// "ok", "infeasible_velocity", "infeasible_force", "solver_failure".
+// kUnreachable: the hand contact is on a face that rests on a shelf surface at the current pose
+// (contacts.h: hand_contact_obstruction), so no hand can be there; nothing is synthesised.
+enum class HfvcStatus { kOk, kInfeasibleVelocity, kInfeasibleForce, kSolverFailure, kUnreachable };
+// "ok", "infeasible_velocity", "infeasible_force", "solver_failure", "unreachable".
 const char* to_string(HfvcStatus status);
 
 struct HfvcContactResult {
@@ -91,6 +96,14 @@ struct HfvcDiagnostics {
   double force_objective = kInf;  // of the force QP as built (½‖λ − λ^des‖² + regulariser)
   double time_contacts_s = 0, time_velocity_qp_s = 0, time_force_direction_s = 0,
          time_force_qp_s = 0, time_total_s = 0;
+  // Hou & Mason's well-posedness: the natural constraints N and the velocity-controlled
+  // directions T_v determine the motion, rank [N; 0 T_v] = 12. When it fails (a point push on
+  // open floor leaves yaw about the hand point free) the command is still given, and
+  // free_motions holds an orthonormal basis of the undetermined (v_o; v_h) twists. Evaluated
+  // once T is known (not for infeasible_velocity or unreachable).
+  bool well_posed = false;
+  int well_posed_rank = 0;
+  std::vector<Eigen::VectorXd> free_motions;  // each 12 = [v_o (O); v_h (H)], unit
   int velocity_iterations = 0, force_iterations = 0;
   std::string velocity_solver, force_solver;
   std::string velocity_solver_status, force_solver_status;
@@ -133,6 +146,8 @@ class HfvcSynthesizer {
   double classification_time_s() const { return classification_time_s_; }
 
  private:
+  HfvcCommand synthesize_step(const Pose& current);
+
   HfvcProblem problem_;
   HfvcOptions options_;
   std::vector<EnvironmentContact> contacts_;

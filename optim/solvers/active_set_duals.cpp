@@ -2,7 +2,10 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
+
+#include "optim/solver.h"
 
 namespace shelfplan {
 namespace {
@@ -121,6 +124,26 @@ DualEstimate estimate_duals(const QuadraticProgram& qp, const Eigen::VectorXd& x
     }
   }
   return out;
+}
+
+DualEstimate best_dual_estimate(const QuadraticProgram& qp, const Eigen::VectorXd& x,
+                                double active_tol) {
+  DualEstimate best = estimate_duals(qp, x, active_tol);
+  auto score = [&](const DualEstimate& d) {
+    const QpResiduals r = compute_residuals(qp, x, &d.y, &d.z, &d.cone_duals);
+    return std::max(r.dual, r.gap);
+  };
+  double best_score = score(best);
+  for (double tol : {1e-6, 1e-5, 1e-4}) {
+    if (tol <= active_tol) continue;
+    DualEstimate d = estimate_duals(qp, x, tol);
+    const double sc = score(d);
+    if (sc < best_score) {
+      best_score = sc;
+      best = std::move(d);
+    }
+  }
+  return best;
 }
 
 }  // namespace shelfplan

@@ -20,4 +20,11 @@ struct DualEstimate {
 DualEstimate estimate_duals(const QuadraticProgram& qp, const Eigen::VectorXd& x,
                             double active_tol);
 
+// The estimate over the active tolerances active_tol, 1e-6, 1e-5, 1e-4 (those ≥ active_tol)
+// with the smallest max(dual residual, gap): a backend that stops on its own objective test
+// (SLSQP) leaves sides active only to 1e-6 or so, and a tolerance that misses them leaves a
+// dual residual of the size of their multipliers although x is right.
+DualEstimate best_dual_estimate(const QuadraticProgram& qp, const Eigen::VectorXd& x,
+                                double active_tol);
+
 }  // namespace shelfplan

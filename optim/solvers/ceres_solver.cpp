@@ -191,7 +191,8 @@ class CeresSolver : public Solver {
       result.message = "ceres: " + summary.message;
     }
     result.x = x0 + N * z;
-    const DualEstimate duals = estimate_duals(qp, result.x, std::max(1e-7, 10 * options.tolerance));
+    const DualEstimate duals =
+        best_dual_estimate(qp, result.x, std::max(1e-7, 10 * options.tolerance));
     result.y = duals.y;
     result.z = duals.z;
     result.has_duals = true;

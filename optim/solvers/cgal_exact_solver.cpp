@@ -5,15 +5,31 @@
 #include <CGAL/QP_models.h>
 #include <CGAL/version.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
 namespace shelfplan {
 namespace {
 
-using Program = CGAL::Quadratic_program<double>;
 using ET = CGAL::Gmpzf;
 using Solution = CGAL::Quadratic_program_solution<ET>;
+
+// CGAL's solver adds input entries in the input number type (D_ij + D_ji of the quadratic
+// part, in QP_basis_inverse::transition): with doubles near the top of their range the sum is
+// infinite and GMP's conversion of it raises SIGFPE (P(0,0) = 9e307 did). Above this
+// magnitude the program is handed to CGAL in the exact type itself.
+constexpr double kDoubleSafeMagnitude = 1e300;
+
+// Largest finite magnitude among the problem's numbers (infinite sides excluded).
+double max_magnitude(const QuadraticProgram& qp) {
+  double m = std::max({qp.P().cwiseAbs().maxCoeff(), qp.q().cwiseAbs().maxCoeff(),
+                       qp.A().size() ? qp.A().cwiseAbs().maxCoeff() : 0.0});
+  for (const Eigen::VectorXd* v : {&qp.l(), &qp.u(), &qp.lb(), &qp.ub()})
+    for (Eigen::Index i = 0; i < v->size(); ++i)
+      if (std::isfinite((*v)(i))) m = std::max(m, std::abs((*v)(i)));
+  return m;
+}
 
 class CgalExactSolver : public Solver {
  public:
@@ -31,8 +47,16 @@ class CgalExactSolver : public Solver {
 
  protected:
   SolverResult do_solve(const QuadraticProgram& qp, const SolverOptions&) const override {
+    if (max_magnitude(qp) > kDoubleSafeMagnitude) return solve_as<ET>(qp);
+    return solve_as<double>(qp);
+  }
+
+ private:
+  // NT: the number type of the program handed to CGAL (double, or ET for huge entries).
+  template <typename NT>
+  static SolverResult solve_as(const QuadraticProgram& qp) {
     const int n = qp.num_variables(), m = qp.num_constraints();
-    Program p(CGAL::SMALLER, false, 0, false, 0);  // default: free variables
+    CGAL::Quadratic_program<NT> p(CGAL::SMALLER, false, NT(0), false, NT(0));  // free variables
     // Each of our rows maps to up to two CGAL rows; `origin` remembers which.
     std::vector<int> origin;
     int row = 0;

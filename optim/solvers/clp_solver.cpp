@@ -4,11 +4,14 @@
 #include <ClpSimplex.hpp>
 #include <CoinFinite.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
 namespace shelfplan {
 namespace {
+
+constexpr double kLargestCost = 1e10;  // larger objectives are scaled down (see do_solve)
 
 double to_clp(double v) { return std::isinf(v) ? (v > 0 ? COIN_DBL_MAX : -COIN_DBL_MAX) : v; }
 
@@ -28,7 +31,16 @@ class ClpSolver : public Solver {
  protected:
   SolverResult do_solve(const QuadraticProgram& qp, const SolverOptions& options) const override {
     const int n = qp.num_variables(), m = qp.num_constraints();
-    // Column-major sparse copies of A and of the full symmetric P.
+    // CLP aborts the process on a cost of magnitude ≥ 1e25 (an assertion in
+    // ClpSimplex::createRim, q = 1e25 did). Scaling the objective does not move the optimum,
+    // so huge objectives are handed over divided by their largest entry (duals scaled back).
+    const double largest = std::max(qp.q().cwiseAbs().maxCoeff(), qp.P().cwiseAbs().maxCoeff());
+    const double obj_scale = largest > kLargestCost ? 1.0 / largest : 1.0;
+    const Eigen::VectorXd q = obj_scale * qp.q();
+    // Column-major sparse copies of A and of the lower triangle of P: CLP's
+    // loadQuadraticObjective takes one triangle and adds the mirror of every off-diagonal
+    // entry itself (ClpQuadraticObjective without fullMatrix_), so handing it the full P made
+    // its objective ½xᵀ(P + offdiag(P))x: "optimal" answers of another problem.
     std::vector<CoinBigIndex> a_start{0}, p_start{0};
     std::vector<int> a_index, p_index;
     std::vector<double> a_value, p_value;
@@ -39,10 +51,10 @@ class ClpSolver : public Solver {
           a_value.push_back(qp.A()(i, j));
         }
       a_start.push_back(static_cast<CoinBigIndex>(a_index.size()));
-      for (int i = 0; i < n; ++i)
+      for (int i = j; i < n; ++i)
         if (qp.P()(i, j) != 0) {
           p_index.push_back(i);
-          p_value.push_back(qp.P()(i, j));
+          p_value.push_back(obj_scale * qp.P()(i, j));
         }
       p_start.push_back(static_cast<CoinBigIndex>(p_index.size()));
     }
@@ -58,7 +70,7 @@ class ClpSolver : public Solver {
     ClpSimplex model;
     model.setLogLevel(options.verbose ? 1 : 0);
     model.loadProblem(n, m, a_start.data(), a_index.data(), a_value.data(), col_lb.data(),
-                      col_ub.data(), qp.q().data(), row_lb.data(), row_ub.data());
+                      col_ub.data(), q.data(), row_lb.data(), row_ub.data());
     if (!p_value.empty())
       model.loadQuadraticObjective(n, p_start.data(), p_index.data(), p_value.data());
     model.setPrimalTolerance(std::max(1e-10, options.tolerance));
@@ -123,8 +135,8 @@ class ClpSolver : public Solver {
       return result;
     }
     // CLP: reduced cost d = q + Px − Aᵀπ; the benchmark convention has Px + q + Aᵀy + z = 0.
-    result.y = -Eigen::Map<const Eigen::VectorXd>(model.dualRowSolution(), m);
-    result.z = -Eigen::Map<const Eigen::VectorXd>(model.dualColumnSolution(), n);
+    result.y = -Eigen::Map<const Eigen::VectorXd>(model.dualRowSolution(), m) / obj_scale;
+    result.z = -Eigen::Map<const Eigen::VectorXd>(model.dualColumnSolution(), n) / obj_scale;
     result.has_duals = true;
     return result;
   }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "optim/solvers/ipm_kkt.h"
+#include "optim/solvers/ipm_polish.h"
 #include "optim/solvers/ipm_problem.h"
 
 namespace shelfplan {
@@ -101,6 +102,18 @@ class IpmRun {
       if (score < best_score_ || best_.x.size() == 0) {
         best_score_ = score;
         best_ = result;
+        best_it_ = it_;
+        polished_best_ = false;
+      }
+      // A tail that stopped halving: the active set is usually settled, so solve on it.
+      if (iter - last_progress_ == kPolishAfter && polish_best() && best_score_ <= o_.tolerance) {
+        result.x = best_.x;
+        result.y = best_.y;
+        result.z = best_.z;
+        result.status = SolverStatus::kSolved;
+        result.message = "shelfplan-ipm: optimal (polished on the active set after " +
+                         std::to_string(iter) + " iterations)";
+        return result;
       }
       if (iter >= max_iter)
         return finish(result, SolverStatus::kIterationLimit, "iteration limit reached");
@@ -172,13 +185,37 @@ class IpmRun {
     return finish(r, SolverStatus::kNumericalError, why);
   }
 
-  // A run that ends unsolved reports its best iterate.
+  // A run that ends unsolved reports its best iterate. When that iterate meets what the
+  // caller accepts (SolverOptions::accept_tolerance, e.g. bench-solvers asks for a tenth of
+  // its criterion) it is a solution by the same unscaled residuals, and says so.
   SolverResult& finish(SolverResult& r, SolverStatus status, const std::string& why) {
+    if (polish_best() && best_score_ <= o_.tolerance) {
+      r.x = best_.x;
+      r.y = best_.y;
+      r.z = best_.z;
+      r.has_duals = true;
+      r.status = SolverStatus::kSolved;
+      r.message = "shelfplan-ipm: optimal (polished on the active set; the iteration had " +
+                  std::string(status == SolverStatus::kNumericalError ? "stopped: " : "hit: ") +
+                  why + ")";
+      return r;
+    }
     if (best_.x.size() == n_) {
       r.x = best_.x;
       r.y = best_.y;
       r.z = best_.z;
       r.has_duals = true;
+    }
+    const double accept = acceptance_tolerance(o_);
+    if (best_.x.size() == n_ && best_score_ <= accept && accept > o_.tolerance) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "optimal within the accepted tolerance %.3g (max residual %.3g; the "
+                    "requested %.3g was not reached: ",
+                    accept, best_score_, o_.tolerance);
+      r.status = SolverStatus::kSolved;
+      r.message = "shelfplan-ipm: " + std::string(buf) + why + ")";
+      return r;
     }
     r.status = status;
     r.message = "shelfplan-ipm: " + why;
@@ -446,12 +483,44 @@ class IpmRun {
     return true;
   }
 
+  // Polishes the best iterate once (ipm_polish.h); keeps the polished point when shelfplan's
+  // residuals of it are better. True when it was kept.
+  bool polish_best() {
+    if (polished_best_ || best_it_.x.size() != n_) return false;
+    polished_best_ = true;
+    bool kept = false;
+    for (const PolishedPoint& pt : polish_ipm_point(p_, best_it_.s, best_it_.z)) {
+      if (o_.verbose) std::fprintf(stderr, "ipm polish: %s\n", pt.note.c_str());
+      if (!pt.ok) continue;
+      SolverResult r;
+      unscale_from(pt.x, pt.yk, pt.zb, r);
+      const QpResiduals res = compute_residuals(qp_, r.x, &r.y, &r.z);
+      const double score = std::max({res.primal, res.dual, res.gap});
+      if (o_.verbose)
+        std::fprintf(stderr, "ipm polish: primal %.2e  dual %.2e  gap %.2e (best was %.2e)\n",
+                     res.primal, res.dual, res.gap, best_score_);
+      if (!(score < best_score_)) continue;
+      best_score_ = score;
+      best_.x = r.x;
+      best_.y = r.y;
+      best_.z = r.z;
+      kept = true;
+    }
+    return kept;
+  }
+
   // x, y, z of the original problem from the scaled iterate.
   void unscale(SolverResult& r) const {
-    const ScaledQp& s = p_.s;
     VectorXd yk, zb;
     combine(it_.y, it_.z, yk, zb);
-    r.x = s.D.cwiseProduct(it_.x);
+    unscale_from(it_.x, yk, zb, r);
+  }
+
+  // The same from scaled x and combined multipliers per KKT row (yk) and bound (zb).
+  void unscale_from(const VectorXd& x, const VectorXd& yk, const VectorXd& zb,
+                    SolverResult& r) const {
+    const ScaledQp& s = p_.s;
+    r.x = s.D.cwiseProduct(x);
     r.y = VectorXd::Zero(qp_.num_constraints());
     r.z = zb.cwiseQuotient(s.D) / s.c;
     for (int k = 0; k < mk_; ++k) {
@@ -467,7 +536,10 @@ class IpmRun {
   static constexpr double kCertificateTol = 1e-8;
   static constexpr int kRefinementSteps = 3;
   static constexpr int kStallIterations = 60;
+  static constexpr int kPolishAfter = 8;  // iterations without halving before a polish
   SolverResult best_;
+  Iterate best_it_;
+  bool polished_best_ = false;
   double best_score_ = kInf, progress_score_ = kInf;
   int last_progress_ = 0;
 

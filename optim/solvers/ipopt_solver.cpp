@@ -307,6 +307,10 @@ class IpoptSolver : public Solver {
     // of 1e6 that alone is a primal residual of 1e-2, and the multipliers then satisfy
     // complementarity only for the relaxed bounds. The QP is solved with its own bounds.
     o.SetNumericValue("bound_relax_factor", 0.0);
+    // Ipopt's default treatment of a variable with lb = ub removes it from the problem and
+    // then reports no bound multiplier for it (z = 0), so its stationarity row is left unmet
+    // (HS35MOD: dual residual 1.0). As a constraint its multiplier comes back.
+    o.SetStringValue("fixed_variable_treatment", "make_constraint");
     // Ipopt's "acceptable" exit (15 iterations below acceptable_* tolerances) defaults to a dual
     // infeasibility of 1e10; keep it within 100 × the requested tolerance.
     o.SetNumericValue("acceptable_tol", 100 * options.tolerance);

@@ -199,7 +199,7 @@ class NloptSlsqpSolver : public Solver {
     }
     if (x.allFinite()) {
       result.x = x;
-      const DualEstimate duals = estimate_duals(qp, x, std::max(1e-7, 10 * options.tolerance));
+      const DualEstimate duals = best_dual_estimate(qp, x, std::max(1e-7, 10 * options.tolerance));
       result.y = duals.y;
       result.z = duals.z;
       result.cone_duals = duals.cone_duals;

@@ -119,10 +119,20 @@ TEST(InteriorPoint, LimitsAndOptions) {
   const QpData d = dependent_rows_fixed_variable_range();
   SolverOptions o;
   o.max_iterations = 1;
-  EXPECT_EQ(solve(d, o).status, SolverStatus::kIterationLimit);
+  // One iteration, then the polish on the guessed active set (ipm_polish.h) may already be
+  // exact: either way the limit holds and a "solved" passed the solver layer's check.
+  const SolverResult limited = solve(d, o);
+  EXPECT_LE(limited.iterations, 1);
+  EXPECT_TRUE(limited.status == SolverStatus::kIterationLimit ||
+              limited.status == SolverStatus::kSolved)
+      << limited.message;
   o = {};
-  o.time_limit_s = 0;
-  EXPECT_EQ(solve(d, o).status, SolverStatus::kTimeLimit);
+  o.time_limit_s = 0;  // not a valid time limit: refused before the backend runs
+  EXPECT_EQ(solve(d, o).status, SolverStatus::kUnsupported);
+  o.time_limit_s = 1e-12;
+  const SolverResult timed = solve(d, o);
+  EXPECT_TRUE(timed.status == SolverStatus::kTimeLimit || timed.status == SolverStatus::kSolved)
+      << timed.message;
   o = {};
   o.backend["no_such_option"] = "1";
   SolverResult r = solve(d, o);

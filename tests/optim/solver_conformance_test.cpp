@@ -7,10 +7,13 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <optional>
+#include <set>
 
 #include "optim/solver_registry.h"
+#include "tests/optim/known_optimum_qp.h"
 
 namespace shelfplan {
 namespace {
@@ -214,6 +217,7 @@ TEST_P(Conformance, SolvesWithinDeclaredAccuracyOrSaysUnsupported) {
   const QuadraticProgram qp(c.make());
   const SolverCapabilities caps = solver->capabilities();
   SolverOptions options;
+  options.accept_tolerance = caps.accuracy;  // each backend is held to its own declaration
   if (c.expected != SolverStatus::kSolved) {
     // Backends that cannot detect these cases iterate to their limits; keep the suite fast.
     options.max_iterations = 300;
@@ -327,6 +331,69 @@ TEST(Registry, AutoPicksASolverThatAcceptsTheProblem) {
     EXPECT_EQ(s->unsupported_reason(qp), "") << c.name;
   }
 }
+
+// Random feasible strictly convex QPs with known optima (known_optimum_qp.h): no backend may
+// claim "solved" at a point other than x* (qpbenchmark's rule, checked against the constructed
+// optimum, independent of the residual check Solver::solve applies), and the backends that
+// declare every feature of these problems solve them.
+class KnownOptimum : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(KnownOptimum, NoWrongSolvedClaims) {
+  const Solver* solver = find_solver(GetParam());
+  ASSERT_NE(solver, nullptr);
+  const SolverCapabilities caps = solver->capabilities();
+  constexpr int kProblems = 40;
+  int taken = 0, solved = 0, wrong = 0;
+  std::string first_wrong;
+  for (unsigned seed = 1; seed <= kProblems; ++seed) {
+    const testing::KnownOptimumQp k = testing::make_known_optimum_qp(seed);
+    const QuadraticProgram qp(k.data);
+    SolverOptions options;
+    options.accept_tolerance = caps.accuracy;
+    options.time_limit_s = 5;
+    const SolverResult r = solver->solve(qp, options);
+    if (r.status == SolverStatus::kUnsupported) continue;
+    ++taken;
+    if (r.status != SolverStatus::kSolved) continue;
+    ++solved;
+    // P ⪰ 0.2 I: ‖x − x*‖² ≤ 2(f − f*)/0.2 at a feasible point, so these bounds are loose for
+    // a right answer and far below the errors of a wrong one.
+    const double x_err = (r.x - k.x_star).lpNorm<Eigen::Infinity>();
+    const double f_err = std::abs(r.objective - k.f_star) / (1 + std::abs(k.f_star));
+    if (x_err > 1e-3 || f_err > 1e-5) {
+      ++wrong;
+      if (first_wrong.empty())
+        first_wrong = k.data.name + ": x error " + std::to_string(x_err) + ", f error " +
+                      std::to_string(f_err) + " (" + r.message + ")";
+    }
+  }
+  EXPECT_EQ(wrong, 0) << solver->name() << ": " << wrong << " wrong solved claims of " << solved
+                      << "; first: " << first_wrong;
+  // Every problem has rows and bounds, so only a backend declaring both together takes them.
+  if (caps.linear_constraints && caps.equality_constraints && caps.bounds &&
+      caps.equalities_with_bounds) {
+    EXPECT_GT(taken, 0) << solver->name();
+  }
+  // These solve every one (measured 40/40; clp solved none before its P-triangle fix, Ipopt
+  // lost the multipliers of the fixed variables before fixed_variable_treatment).
+  static const std::set<std::string> kSolveAll = {"ipopt", "cgal-exact", "clp", "shelfplan-gi",
+                                                  "shelfplan-ipm"};
+  if (kSolveAll.count(solver->name())) {
+    EXPECT_EQ(solved, taken) << solver->name();
+  }
+  RecordProperty("taken", taken);
+  RecordProperty("solved", solved);
+  std::printf("%s: %d of %d known-optimum QPs taken, %d solved, %d wrong claims\n",
+              solver->name().c_str(), taken, kProblems, solved, wrong);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllSolvers, KnownOptimum, ::testing::ValuesIn(registered()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string s = info.param;
+                           for (char& ch : s)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return s;
+                         });
 
 }  // namespace
 }  // namespace shelfplan
