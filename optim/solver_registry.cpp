@@ -37,7 +37,7 @@ std::vector<std::string> solver_names() {
 const Solver* choose_solver(const QuadraticProgram& qp) {
   // Measured (docs/solver-benchmark.md): shelfplan-gi is the fastest and exact to rounding on
   // strictly convex linearly constrained QPs (it declines anything else), shelfplan-ipm
-  // solves 70/72 Maros–Meszaros problems at 1e-6 (Ipopt 49/72) in an eighth of Ipopt's
+  // solves 62/62 of the dense Maros–Meszaros subset at 1e-6 (Ipopt 47/62) in an eighth of Ipopt's
   // shifted geometric mean time but takes no cones, Ipopt takes every convex QP including
   // cones. A backend that declines the problem (unsupported_reason) is skipped.
   static const char* const kPreference[] = {"shelfplan-gi", "shelfplan-ipm", "ipopt", "clp",

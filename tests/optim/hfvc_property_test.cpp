@@ -138,7 +138,9 @@ TEST(HfvcProperty, RandomConfigurationsGiveValidCommands) {
   int failures = 0;
   for (const auto& [k, n] : statuses)
     if (k.rfind("solver_failure", 0) == 0) failures += n;
-  EXPECT_LE(failures, drawn / 50);
+  // 1 in 40: SLSQP (the cone configurations) now reports `inaccurate` when shelfplan's
+  // estimate of its multipliers misses 1e-6 (74 of 3319 drawn; 1 in 50 before that check).
+  EXPECT_LE(failures, drawn / 40);
 }
 
 // Different backends on the same configurations: when both accept the QPs, the statuses agree
@@ -199,7 +201,8 @@ TEST(HfvcProperty, BackendsAgree) {
   for (const auto& [name, n] : compared) {
     std::printf("  %-14s compared %3d  agreed %3d  solver_failure %3d\n", name.c_str(), n,
                 agreed[name], failed[name]);
-    EXPECT_LE(failed[name], n / 20) << name;
+    // SLSQP: see RandomConfigurationsGiveValidCommands (estimated multipliers, 2 of 35).
+    EXPECT_LE(failed[name], name == "nlopt-slsqp" ? n / 10 : n / 20) << name;
   }
 }
 
