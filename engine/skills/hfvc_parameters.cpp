@@ -1,8 +1,11 @@
 // HFVC parameters: kept subgoals x contact points with a feasible pre-contact (appendix B.1).
 #include <cstdio>
+#include <memory>
 
 #include "engine/skills/generators.h"
 #include "engine/skills/subgoals.h"
+#include "sim/hfvc_approach.h"
+#include "sim/panda.h"
 
 namespace shelfplan {
 
@@ -67,6 +70,14 @@ void add_hfvc_parameters(const SkillContext& ctx, const ParameterOptions& o,
   }
   set->contacts_kept += static_cast<int>(contacts.size());
 
+  std::unique_ptr<HfvcApproachPlanner> exact;
+  if (o.reach.exact_hfvc_approach) {
+    ObjectSpec object;
+    object.primitive = ctx.primitive;
+    PlanningScene scene = planning_scene(ctx.robot_base, ctx.shelf, object, ctx.object_pose);
+    if (ctx.robot) scene.model = ctx.robot;
+    exact = std::make_unique<HfvcApproachPlanner>(scene, SkillOptions{});
+  }
   for (const int s : kept) {
     SubgoalPose& sg = set->subgoals[static_cast<size_t>(s)];
     // The hand contact sticks: the hand moves rigidly with the object to the subgoal.
@@ -100,6 +111,10 @@ void add_hfvc_parameters(const SkillContext& ctx, const ParameterOptions& o,
       p.contact_world = c.point;
       p.normal_world = c.normal;
       p.q_start = c.q;
+      if (exact && !exact->plan(p.hfvc).feasible) {
+        ++set->filtered[FilterReason::kApproachInfeasible];
+        continue;
+      }
       ++sg.parameters;
       set->parameters.push_back(std::move(p));
     }

@@ -59,6 +59,8 @@ const char* to_string(FilterReason r) {
       return "precontact_unreachable";
     case FilterReason::kCarriedHandCollides:
       return "carried_hand_collides";
+    case FilterReason::kApproachInfeasible:
+      return "approach_infeasible";
     case FilterReason::kGraspFromBelowOrBehind:
       return "grasp_from_below_or_behind";
     case FilterReason::kGraspCollides:
@@ -85,6 +87,7 @@ const char* unit_of(FilterReason r) {
     case FilterReason::kPrecontactUnreachable:
       return "contact";
     case FilterReason::kCarriedHandCollides:
+    case FilterReason::kApproachInfeasible:
       return "parameter";
     case FilterReason::kGraspFromBelowOrBehind:
     case FilterReason::kGraspCollides:

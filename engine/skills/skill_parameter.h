@@ -86,6 +86,8 @@ enum class FilterReason {
   kPrecontactUnreachable,      // contact: free hand poses exist, none reachable by the arm
   kCarriedHandCollides,        // parameter: the hand, carried with the object to the subgoal,
                                // would end inside the shelf (every free hand pose)
+  kApproachInfeasible,         // parameter: the skill's own approach planner (sim/hfvc_approach.h)
+                               // finds no approach (only with ReachOptions::exact_hfvc_approach)
   kGraspFromBelowOrBehind,     // grasp: the hand would come from below or through the back
   kGraspCollides,              // grasp: the hand at the pre-grasp or grasp hits shelf/object
   kGraspUnreachable,           // grasp: no collision-free arm configuration at the grasp
@@ -93,7 +95,7 @@ enum class FilterReason {
   kPlacementOffFloor,          // placement: beyond a floor edge without a wall
   kPlacementNoGrasp,           // placement: no picked grasp is collision-free and reachable there
 };
-constexpr int kFilterReasonCount = 12;
+constexpr int kFilterReasonCount = 13;
 const char* to_string(FilterReason reason);  // "subgoal_intersects_shelf", ...
 const char* unit_of(FilterReason reason);    // "subgoal", "contact", "grasp", "placement"
 
@@ -114,6 +116,11 @@ struct ReachOptions {
   // The hand carried with the object to the subgoal must stay out of the shelf for at least one
   // of this many collision-free pre-contact hand poses (the IK-solved one first); 0 = no check.
   int max_carried_poses = 8;
+  // Also run the HFVC skill's own approach planner (sim/hfvc_approach.h: the fingertip's
+  // touching point on the contact, roll and IK branch for the whole carried motion, entry line)
+  // on every parameter that passed, and drop those it rejects. Exact (what execute_hfvc will
+  // find) but it costs IK along every line per parameter: off by default.
+  bool exact_hfvc_approach = false;
   // Before IK, poses that put joint 7 farther from joint 2 than the sum of the link offsets
   // between them (computed from the model) are unreachable without asking IK.
 };

@@ -14,6 +14,7 @@
 #include "geometry/contact_grid.h"
 #include "geometry/input_error.h"
 #include "geometry/scene.h"
+#include "sim/hfvc_approach.h"
 #include "sim/skill_parameters.h"
 
 namespace shelfplan {
@@ -67,7 +68,8 @@ void expect_subgoals_free(const SkillContext& c, const ParameterSet& s) {
 
 void expect_counts_consistent(const ParameterSet& s) {
   EXPECT_EQ(s.count(SkillKind::kHfvc), s.hfvc_subgoals_kept * s.contacts_kept -
-                                           filtered(s, FilterReason::kCarriedHandCollides));
+                                           filtered(s, FilterReason::kCarriedHandCollides) -
+                                           filtered(s, FilterReason::kApproachInfeasible));
   EXPECT_EQ(s.hfvc_subgoal_candidates, s.hfvc_subgoals_kept + filtered_unit(s, "subgoal"));
   EXPECT_EQ(s.contact_candidates, s.contacts_kept + filtered_unit(s, "contact"));
   EXPECT_EQ(s.grasp_candidates, s.grasps_kept + filtered_unit(s, "grasp"));
@@ -352,6 +354,27 @@ TEST(SkillParameters, ExtraSubgoalsAndPlacementsGoThroughTheSameFilters) {
   EXPECT_GT(to_goal, 0);
   EXPECT_GT(placed_at_goal, 0);
   expect_counts_consistent(s);
+}
+
+// With the skill's own approach planner as the last filter, every kept HFVC parameter is one
+// execute_hfvc can approach, and the set is the fast filter's minus what the planner rejects.
+TEST(SkillParameters, ExactApproachFilterKeepsOnlyPlannableParameters) {
+  const SkillContext c = box_at_back_wall();
+  ParameterOptions o;
+  o.skills = SkillSelection::kHfvc;
+  o.hfvc.planar_rotations = {0.0};  // fewer subgoals: each exact plan costs IK along its lines
+  const ParameterSet fast = generate_parameters(c, o);
+  o.reach.exact_hfvc_approach = true;
+  const ParameterSet exact = generate_parameters(c, o);
+  EXPECT_EQ(exact.count(SkillKind::kHfvc) + filtered(exact, FilterReason::kApproachInfeasible),
+            fast.count(SkillKind::kHfvc));
+  expect_counts_consistent(exact);
+  ObjectSpec object;
+  object.primitive = c.primitive;
+  const HfvcApproachPlanner planner(planning_scene(c.robot_base, c.shelf, object, c.object_pose),
+                                    SkillOptions{});
+  for (size_t i = 0; i < exact.parameters.size(); i += 7)
+    EXPECT_TRUE(planner.plan(exact.parameters[i].hfvc).feasible) << exact.parameters[i].label;
 }
 
 TEST(SkillParameters, Deterministic) {
