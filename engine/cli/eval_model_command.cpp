@@ -37,8 +37,9 @@ void print_row(const std::string& name, const BinaryMetrics& m) {
 class EvalModelCommand : public Command {
  public:
   void configure(CLI::App& app) override {
-    app.add_option("--data", data_,
-                   "Directory of gen-data shards (*.h5), from a seed the model never saw")
+    app.add_option("--data", dirs_,
+                   "Directories of gen-data shards (shard-*-of-*.h5), from a seed the model never "
+                   "saw")
         ->required();
     app.add_option("--model", model_, "Model file (default: the shipped model)");
     app.add_option("--png", png_dir_,
@@ -48,13 +49,14 @@ class EvalModelCommand : public Command {
 
   int run(const CommonOptions& common) override {
     Progress progress(common.quiet);
+    for (const std::string& d : dirs_) data_ += (data_.empty() ? "" : " ") + d;
     PreconditionModel::set_threads(threads_);
     PreconditionModel model;
     if (const ModelResult r = model.load(model_); !r.ok())
       throw InputError(model_, 0, 0, "--model", r.message);
     TrainingSet set;
     progress.line("reading " + data_);
-    const LoadSummary load = load_training_dir(data_, &set);
+    const LoadSummary load = load_training_dirs(dirs_, &set);
     if (!load.ok) throw InputError(data_, 0, 0, "--data", load.message);
     if (set.examples.empty()) throw InputError(data_, 0, 0, "--data", "no HFVC executions");
     progress.line("scoring " + std::to_string(set.examples.size()) + " examples of " +
@@ -198,6 +200,7 @@ class EvalModelCommand : public Command {
     }
   }
 
+  std::vector<std::string> dirs_;
   std::string data_, model_ = default_model_path(), png_dir_;
   int threads_ = 1;
 };

@@ -27,7 +27,7 @@ std::string pct(double x) {
 class TrainCommand : public Command {
  public:
   void configure(CLI::App& app) override {
-    app.add_option("--data", data_, "Directory of gen-data shards (*.h5)")->required();
+    app.add_option("--data", dirs_, "Directories of gen-data shards (shard-*-of-*.h5)")->required();
     app.add_option("--out", out_, "Model file to write (.spm)")->required();
     app.add_option("--variant", variant_, "full | no-params | dyn")
         ->check(CLI::IsMember({"full", "no-params", "dyn"}));
@@ -51,6 +51,7 @@ class TrainCommand : public Command {
 
   int run(const CommonOptions& common) override {
     Progress progress(common.quiet);
+    for (const std::string& d : dirs_) data_ += (data_.empty() ? "" : " ") + d;
     options_.variant = *parse_variant(variant_);
     options_.seed = common.seed;
     if (loss_png_.empty()) {
@@ -62,7 +63,7 @@ class TrainCommand : public Command {
       throw InputError("", 0, 0, "--sizes", bad);
     TrainingSet all;
     progress.line("reading " + data_);
-    const LoadSummary load = load_training_dir(data_, &all);
+    const LoadSummary load = load_training_dirs(dirs_, &all);
     if (!load.ok) throw InputError(data_, 0, 0, "--data", load.message);
     if (max_examples_ > 0 && all.examples.size() > max_examples_)
       all.examples.resize(max_examples_);
@@ -175,6 +176,7 @@ class TrainCommand : public Command {
     return plot_png(loss_png_, spec);
   }
 
+  std::vector<std::string> dirs_;
   std::string data_, out_, variant_ = "full", loss_png_;
   double held_out_ = 0.1;
   size_t max_examples_ = 0;

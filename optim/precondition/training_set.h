@@ -56,6 +56,10 @@ void append_dataset(const Dataset& data, const std::string& source, const LoadOp
 LoadSummary load_training_dir(const std::string& dir, TrainingSet* out,
                               const LoadOptions& options = {});
 
+// Several directories (e.g. runs of gen-data with different seeds), appended in order.
+LoadSummary load_training_dirs(const std::vector<std::string>& dirs, TrainingSet* out,
+                               const LoadOptions& options = {});
+
 // The reference's split: scenes whose object scale is nearest the ends of [0.6, 1.3] on some
 // axis go to `held_out` until it has about `fraction` of the examples; the rest train.
 void split_by_scale(const TrainingSet& all, double fraction, TrainingSet* train,

@@ -67,7 +67,10 @@ void append_dataset(const Dataset& data, const std::string& source, const LoadOp
     e.param.contact_point = ex.contact_point;
     e.param.contact_normal = ex.contact_normal;
     if (!(e.param.contact_normal.norm() > 0)) continue;
-    e.label = ex.label;
+    // DESIGN.md's label also asks for half the way to the subgoal; shards made before the
+    // simulator applied that rule carry the ADDs to apply it here (a no-op on newer shards).
+    e.label = ex.label &&
+              !(ex.add_start_to_subgoal > 0 && ex.add_to_subgoal > 0.5 * ex.add_start_to_subgoal);
     e.reached = ex.reached_pose;
     e.type = ex.type;
     out->examples.push_back(std::move(e));
@@ -102,6 +105,21 @@ LoadSummary load_training_dir(const std::string& dir, TrainingSet* out,
     summary.files++;
   }
   return summary;
+}
+
+LoadSummary load_training_dirs(const std::vector<std::string>& dirs, TrainingSet* out,
+                               const LoadOptions& options) {
+  LoadSummary all;
+  for (const std::string& dir : dirs) {
+    const LoadSummary s = load_training_dir(dir, out, options);
+    if (!s.ok) return s;
+    all.files += s.files;
+    all.scenes += s.scenes;
+    all.executions += s.executions;
+    all.hfvc_examples += s.hfvc_examples;
+    all.skipped_scenes += s.skipped_scenes;
+  }
+  return all;
 }
 
 }  // namespace shelfplan::precondition

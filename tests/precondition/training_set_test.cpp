@@ -52,7 +52,10 @@ Dataset two_scenes() {
     return e;
   };
   d.executions = {exec(0, "hfvc", true), exec(0, "hfvc", false), exec(0, "pick_place", true),
-                  exec(1, "hfvc", true)};
+                  exec(1, "hfvc", true), exec(0, "hfvc", true)};
+  // A success that did not get half way (3 cm left of 4 cm): a failure by DESIGN.md's rule.
+  d.executions[4].add_start_to_subgoal = 0.04;
+  d.executions[4].add_to_subgoal = 0.03;
   return d;
 }
 
@@ -67,8 +70,8 @@ TEST(TrainingSet, LoadsHfvcExamplesOfPerceivedScenesThroughTheReader) {
   EXPECT_EQ(s.files, 1u);
   EXPECT_EQ(s.scenes, 2u);
   EXPECT_EQ(s.skipped_scenes, 1u);  // perception failed: the planner could not score it either
-  EXPECT_EQ(s.executions, 4u);
-  ASSERT_EQ(set.examples.size(), 2u);  // pick-place and the failed scene's execution left out
+  EXPECT_EQ(s.executions, 5u);
+  ASSERT_EQ(set.examples.size(), 3u);  // pick-place and the failed scene's execution left out
   ASSERT_EQ(set.scenes.size(), 1u);
   const TrainingScene& scene = set.scenes[0];
   EXPECT_EQ(scene.state.object_points.size(), 100u);
@@ -78,6 +81,7 @@ TEST(TrainingSet, LoadsHfvcExamplesOfPerceivedScenesThroughTheReader) {
   EXPECT_TRUE(scene.near_wall);
   EXPECT_TRUE(set.examples[0].label);
   EXPECT_FALSE(set.examples[1].label);
+  EXPECT_FALSE(set.examples[2].label);  // relabelled by the half-way rule
   EXPECT_EQ(set.examples[0].type, "front_push");
   EXPECT_NEAR(set.examples[0].reached.translation().x(), 0.14, 1e-12);
   fs::remove_all(dir);
