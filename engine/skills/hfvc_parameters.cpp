@@ -1,8 +1,11 @@
 // HFVC parameters: kept subgoals x contact points with a feasible pre-contact (appendix B.1).
 #include <cstdio>
+#include <memory>
 
 #include "engine/skills/generators.h"
 #include "engine/skills/subgoals.h"
+#include "sim/hfvc_approach.h"
+#include "sim/panda.h"
 
 namespace shelfplan {
 
@@ -10,8 +13,11 @@ void add_hfvc_parameters(const SkillContext& ctx, const ParameterOptions& o,
                          const PrimitiveData& data, ReachChecker& reach, ParameterSet* set) {
   // Subgoals.
   int duplicates = 0;
-  const std::vector<PoseCandidate> candidates =
+  std::vector<PoseCandidate> candidates =
       hfvc_subgoal_candidates(ctx.primitive, ctx.object_pose, o.hfvc, &duplicates);
+  for (size_t k = 0; k < o.hfvc.extra_subgoals.size(); ++k)
+    candidates.push_back({o.hfvc.extra_subgoals[k], "extra" + std::to_string(k),
+                          changes_stable_pose(ctx.object_pose, o.hfvc.extra_subgoals[k], o.types)});
   set->hfvc_subgoal_candidates += static_cast<int>(candidates.size()) + duplicates;
   if (duplicates) set->filtered[FilterReason::kSubgoalSymmetricDuplicate] += duplicates;
   std::vector<int> kept;  // indices into set->subgoals
@@ -64,6 +70,14 @@ void add_hfvc_parameters(const SkillContext& ctx, const ParameterOptions& o,
   }
   set->contacts_kept += static_cast<int>(contacts.size());
 
+  std::unique_ptr<HfvcApproachPlanner> exact;
+  if (o.reach.exact_hfvc_approach) {
+    ObjectSpec object;
+    object.primitive = ctx.primitive;
+    PlanningScene scene = planning_scene(ctx.robot_base, ctx.shelf, object, ctx.object_pose);
+    if (ctx.robot) scene.model = ctx.robot;
+    exact = std::make_unique<HfvcApproachPlanner>(scene, SkillOptions{});
+  }
   for (const int s : kept) {
     SubgoalPose& sg = set->subgoals[static_cast<size_t>(s)];
     // The hand contact sticks: the hand moves rigidly with the object to the subgoal.
@@ -97,6 +111,10 @@ void add_hfvc_parameters(const SkillContext& ctx, const ParameterOptions& o,
       p.contact_world = c.point;
       p.normal_world = c.normal;
       p.q_start = c.q;
+      if (exact && !exact->plan(p.hfvc).feasible) {
+        ++set->filtered[FilterReason::kApproachInfeasible];
+        continue;
+      }
       ++sg.parameters;
       set->parameters.push_back(std::move(p));
     }
