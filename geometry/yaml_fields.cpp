@@ -3,6 +3,9 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <vector>
+
+#include <yaml-cpp/eventhandler.h>
 
 #include "geometry/input_file.h"
 
@@ -44,23 +47,48 @@ void reject_duplicate_keys(const YAML::Node& n, const std::string& name, const s
       if (it->first.IsScalar()) {
         const auto [first, inserted] = seen.emplace(key, it->first.Mark());
         if (!inserted)
-          fail_at(it->first, name, field,
-                  "duplicate key (first given at line " + std::to_string(first->second.line + 1) +
-                      ")");
+          fail_at(
+              it->first, name, field,
+              "duplicate key (first given at line " + std::to_string(first->second.line + 1) + ")");
       }
       reject_duplicate_keys(it->second, name, field, budget);
     }
   }
 }
 
+// Counts the documents of a stream without building nodes. yaml-cpp 0.7's LoadAll loops forever
+// on some malformed inputs (hfvc_problem_fuzz found one: its parser keeps reporting documents
+// without consuming input), so the parser is asked for at most two documents here.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
 YamlDocument parse(std::istream& in, const std::string& name) {
   try {
-    std::vector<YAML::Node> docs = YAML::LoadAll(in);
-    if (docs.empty()) throw InputError(name, 0, 0, "", "file is empty");
-    if (docs.size() > 1)
-      fail_at(docs[1], name, "",
-              "a second YAML document (after `---`); a file holds exactly one");
-    YamlDocument doc{name, docs[0]};
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string content = text.str();
+    std::istringstream counted(content);
+    YAML::Parser parser(counted);
+    DocumentCounter counter;
+    if (!parser.HandleNextDocument(counter)) throw InputError(name, 0, 0, "", "file is empty");
+    if (parser.HandleNextDocument(counter) && counter.starts.size() > 1)
+      throw InputError(name, counter.starts[1].line + 1, counter.starts[1].column + 1, "",
+                       "a second YAML document (after `---`); a file holds exactly one");
+    YamlDocument doc{name, YAML::Load(content)};
     if (!doc.root.IsDefined() || doc.root.IsNull())
       throw InputError(name, 0, 0, "", "file is empty");
     size_t budget = 1000000;
@@ -203,9 +231,9 @@ std::vector<double> YamlMap::numbers(const std::string& key, size_t expected_siz
   YAML::Node n = require(key);
   if (!n.IsSequence()) fail_at(n, file_, field(key), "must be a list of numbers");
   if (expected_size && n.size() != expected_size)
-    fail_at(n, file_, field(key),
-            "must have " + std::to_string(expected_size) + " numbers, got " +
-                std::to_string(n.size()));
+    fail_at(
+        n, file_, field(key),
+        "must have " + std::to_string(expected_size) + " numbers, got " + std::to_string(n.size()));
   std::vector<double> out;
   for (size_t i = 0; i < n.size(); ++i)
     out.push_back(to_number(n[i], key + "[" + std::to_string(i) + "]", range));

@@ -10,6 +10,7 @@
 #include "geometry/input_error.h"
 #include "geometry/input_file.h"
 #include "geometry/yaml_fields.h"
+#include "shelfplan/source_dir.h"
 
 namespace shelfplan {
 namespace {
@@ -40,8 +41,15 @@ TEST(YamlFields, ADuplicateKeyDeepInsideNamesItsPath) {
 
 TEST(YamlFields, ASecondDocumentIsAnError) {
   const InputError e = error_of("a: 1\n---\nb: 2\n");
-  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.line(), 2);  // the `---` that starts it
   EXPECT_NE(e.message().find("second YAML document"), std::string::npos);
+}
+
+// hfvc_problem_fuzz's finding (tests/fuzz/findings/): yaml-cpp's LoadAll looped forever on it.
+TEST(YamlFields, TheFuzzFindingThatHungLoadAllIsRejected) {
+  EXPECT_THROW(
+      load_yaml_file(SHELFPLAN_SOURCE_DIR "/tests/fuzz/findings/hfvc_problem_timeout_1.yaml"),
+      InputError);
 }
 
 TEST(YamlFields, OneDocumentWithMarkersIsFine) {
@@ -53,9 +61,9 @@ TEST(YamlFields, OneDocumentWithMarkersIsFine) {
 TEST(YamlFields, AnAliasBombIsRefusedNotExpanded) {
   std::string text = "a0: &a0 [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]\n";
   for (int i = 1; i < 12; ++i)
-    text += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [*a" +
-            std::to_string(i - 1) + ", *a" + std::to_string(i - 1) + ", *a" +
-            std::to_string(i - 1) + ", *a" + std::to_string(i - 1) + "]\n";
+    text += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [*a" + std::to_string(i - 1) +
+            ", *a" + std::to_string(i - 1) + ", *a" + std::to_string(i - 1) + ", *a" +
+            std::to_string(i - 1) + "]\n";
   const InputError e = error_of(text);  // 10 * 4^11 nodes if walked naively
   EXPECT_NE(e.message().find("too large"), std::string::npos);
 }
