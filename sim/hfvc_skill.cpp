@@ -121,6 +121,11 @@ Outcome execute_hfvc(World& world, const HfvcParameter& p, const SkillOptions& o
       if (arrived(problem.current)) {
         out.status = ExecutionStatus::kCompleted;
         out.message = "already at the subgoal (synthesis: " + first.message + ")";
+      } else if (first.status == HfvcStatus::kUnreachable) {
+        // A contact on a face pressed against the shelf: no hand gets there, as for any other
+        // contact without an approach (the label data counts it so, not as a fault).
+        out.status = ExecutionStatus::kNoApproach;
+        out.message = "no approach: " + first.message;
       } else {
         run.fault(Fault::kSynthesisFailed, "HFVC synthesis at the start pose: " + first.message);
       }

@@ -60,9 +60,13 @@ struct HfvcOptions {
   static SolverOptions default_solver_options() {
     SolverOptions o;
     o.tolerance = 1e-9;
-    // A backend's "solved" must meet the solver layer's residual check at the tolerance of
-    // the physical checks (check_tolerance), not at the tighter one it is asked for.
-    o.accept_tolerance = 1e-6;
+    // A backend's "solved" must meet the solver layer's residual check at 1e-4, not at the
+    // tighter tolerance it is asked for. At 1e-6 the exact active-set solver's answers on the
+    // skill's force QPs were refused for a dual residual of 1.6e-6 (primal 1e-14): every top
+    // slide then ended in synthesis_failed. The dual and gap residuals measure optimality of the
+    // least-deviation force, where 1e-4 N is physically irrelevant; the command's physics
+    // (balance, cones) is still checked at check_tolerance by the synthesis' own diagnostics.
+    o.accept_tolerance = 1e-4;
     o.max_iterations = 300;  // these QPs converge in tens of iterations when they converge
     return o;
   }

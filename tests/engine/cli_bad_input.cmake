@@ -82,7 +82,8 @@ expect(2 "off_surface.yaml:2:[0-9]+: hfvc\\[0\\].contact: not a contact on the o
 file(WRITE ${dir}/in_wall.yaml
   "hfvc:\n  - contact: {point: [0.0, 0.0425, 0.0], normal: [0, 1, 0]}\n    subgoal_offset: {position: [0, 0.05, 0]}\n")
 expect(2 "in_wall.yaml:3:[0-9]+: hfvc\\[0\\].subgoal_offset: the subgoal is outside"
-       execute ${task} --skill hfvc --param 0 --params ${dir}/in_wall.yaml)
+       execute ${SRC}/problems/tasks/gelatin_box_off_the_wall.yaml --skill hfvc --param 0
+       --params ${dir}/in_wall.yaml)  # the gelatin box 1 mm from the left wall
 
 # Outputs: a symbolic link or a device is refused and left as it is; a bad output is found
 # before anything is written, also when another output was fine.
