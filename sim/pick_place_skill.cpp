@@ -23,15 +23,6 @@ Pose shifted(const Pose& T, const Eigen::Vector3d& d) {
   return out;
 }
 
-// How far a world hand axis is from the two ways into a shelf (down from above, in through the
-// open front), in radians; +inf for directions that come from below or from behind.
-double approach_cost(const Eigen::Vector3d& a) {
-  if (a.z() > 0.5 || a.x() < -0.5) return INFINITY;
-  const double down = std::acos(std::clamp(-a.z(), -1.0, 1.0));
-  const double front = std::acos(std::clamp(a.x(), -1.0, 1.0));
-  return std::min(down, front);
-}
-
 using Accept = ConfigurationFilter;
 
 Eigen::VectorXd with_fingers(Eigen::VectorXd q, double per_finger) {
@@ -41,12 +32,19 @@ Eigen::VectorXd with_fingers(Eigen::VectorXd q, double per_finger) {
 
 }  // namespace
 
+double shelf_approach_cost(const Eigen::Vector3d& a) {
+  if (a.z() > 0.5 || a.x() < -0.5) return INFINITY;
+  const double down = std::acos(std::clamp(-a.z(), -1.0, 1.0));
+  const double front = std::acos(std::clamp(a.x(), -1.0, 1.0));
+  return std::min(down, front);
+}
+
 std::vector<Grasp> ranked_grasps(const Primitive& primitive, const Pose& object_pose,
                                  const Pose& placement, const GraspOptions& options) {
   std::vector<std::pair<double, Grasp>> scored;
   for (const Grasp& g : antipodal_grasps(primitive, options)) {
-    const double c0 = approach_cost(object_pose.linear() * g.approach);
-    const double c1 = approach_cost(placement.linear() * g.approach);
+    const double c0 = shelf_approach_cost(object_pose.linear() * g.approach);
+    const double c1 = shelf_approach_cost(placement.linear() * g.approach);
     const double c = std::max(c0, c1);
     if (std::isfinite(c)) scored.emplace_back(c, g);
   }

@@ -104,6 +104,11 @@ Outcome execute_pick_place(World& world, const PickPlaceParameter& parameter,
 // Candidate grasps for the object at `object_pose` placed at `placement`, most preferred first:
 // hand axis from above (world -z) or from the open front (+x) at both poses; grasps that would
 // come from below or from behind the back wall at either pose are dropped.
+// How far a world hand axis is from the two ways into a shelf (down from above, in through the
+// open front), in radians; +inf for directions that come from below or from behind. Ranks grasps
+// here and in engine/skills' pick-and-place parameters.
+double shelf_approach_cost(const Eigen::Vector3d& axis);
+
 std::vector<Grasp> ranked_grasps(const Primitive& primitive, const Pose& object_pose,
                                  const Pose& placement, const GraspOptions& options);
 

@@ -8,6 +8,7 @@
 #include "engine/skills/generators.h"
 #include "engine/skills/subgoals.h"
 #include "sim/panda.h"
+#include "sim/pick_place_skill.h"
 
 namespace shelfplan {
 namespace {
@@ -16,15 +17,6 @@ Pose shifted(const Pose& T, const Eigen::Vector3d& d) {
   Pose out = T;
   out.translation() += d;
   return out;
-}
-
-// As sim/pick_place_skill.cpp: how far a world hand axis is from the two ways into a shelf
-// (down from above, in through the open front); +inf from below or from behind.
-double approach_cost(const Eigen::Vector3d& a) {
-  if (a.z() > 0.5 || a.x() < -0.5) return INFINITY;
-  const double down = std::acos(std::clamp(-a.z(), -1.0, 1.0));
-  const double front = std::acos(std::clamp(a.x(), -1.0, 1.0));
-  return std::min(down, front);
 }
 
 struct Orientation {
@@ -71,7 +63,7 @@ void add_pick_place_parameters(const SkillContext& ctx, const ParameterOptions& 
   std::vector<double> pick_cost(ng);
   for (size_t g = 0; g < ng; ++g) {
     const Grasp& grasp = data.grasps[g];
-    pick_cost[g] = approach_cost(T_O.linear() * grasp.approach);
+    pick_cost[g] = shelf_approach_cost(T_O.linear() * grasp.approach);
     if (!std::isfinite(pick_cost[g])) {
       ++set->filtered[FilterReason::kGraspFromBelowOrBehind];
       continue;
@@ -134,7 +126,7 @@ void add_pick_place_parameters(const SkillContext& ctx, const ParameterOptions& 
     std::vector<std::pair<double, size_t>> ranked;
     for (size_t g = 0; g < ng; ++g) {
       if (!pick[g].done || pick[g].status != ReachStatus::kOk) continue;
-      const double c1 = approach_cost(c.pose.linear() * data.grasps[g].approach);
+      const double c1 = shelf_approach_cost(c.pose.linear() * data.grasps[g].approach);
       if (std::isfinite(c1)) ranked.emplace_back(std::max(pick_cost[g], c1), g);
     }
     std::stable_sort(ranked.begin(), ranked.end(),
