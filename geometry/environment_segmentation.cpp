@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace shelfplan {
@@ -44,6 +45,61 @@ bool fit_plane(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& t
   return true;
 }
 
+// The upright box: CGAL's minimum-area rectangle of the points projected across `up` gives the
+// directions, the extents along them and along `up` come from every point. The rectangle is
+// computed on the extreme points of a 256 x 256 grid of the projection (the lowest and highest
+// point of each column and row): a convex hull of all ~10^5 points costs 45 M instructions, of
+// these ~10^3 about 1 M, and the hull changes by less than a grid cell (~2.5 mm on a shelf),
+// which moves the directions by a fraction of a degree at most. False when the projection is
+// degenerate (fewer than 3 hull points).
+bool upright_scene_box(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& up,
+                       OrientedBox* box) {
+  const Eigen::Vector3d e1 = up.unitOrthogonal(), e2 = up.cross(e1);
+  std::vector<Eigen::Vector2d> flat;
+  flat.reserve(points.size());
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
+  for (const auto& p : points) {
+    flat.emplace_back(p.dot(e1), p.dot(e2));
+    lo = lo.cwiseMin(flat.back());
+    hi = hi.cwiseMax(flat.back());
+  }
+  constexpr int kBins = 256;
+  const Eigen::Vector2d cell = ((hi - lo) / kBins).cwiseMax(1e-12);
+  // Per column (axis 0) and row (axis 1): indices of the lowest and highest point across it.
+  std::vector<std::array<int64_t, 2>> extreme(2 * kBins, {-1, -1});
+  for (size_t i = 0; i < flat.size(); ++i)
+    for (int a = 0; a < 2; ++a) {
+      const int b = std::min(kBins - 1, static_cast<int>((flat[i][a] - lo[a]) / cell[a]));
+      auto& e = extreme[a * kBins + b];
+      const int other = 1 - a;
+      if (e[0] < 0 || flat[i][other] < flat[e[0]][other]) e[0] = static_cast<int64_t>(i);
+      if (e[1] < 0 || flat[i][other] > flat[e[1]][other]) e[1] = static_cast<int64_t>(i);
+    }
+  std::vector<Eigen::Vector2d> candidates;
+  for (const auto& e : extreme)
+    for (int64_t i : e)
+      if (i >= 0) candidates.push_back(flat[i]);
+  Eigen::Vector2d size, center, dir;
+  if (!min_area_rectangle(candidates, &size, &center, &dir)) return false;
+  const Eigen::Vector2d perp(-dir.y(), dir.x());
+  double ulo = 1e300, uhi = -1e300, vlo = 1e300, vhi = -1e300, zlo = 1e300, zhi = -1e300;
+  for (size_t i = 0; i < flat.size(); ++i) {
+    const double u = flat[i].dot(dir), v = flat[i].dot(perp), z = points[i].dot(up);
+    ulo = std::min(ulo, u), uhi = std::max(uhi, u);
+    vlo = std::min(vlo, v), vhi = std::max(vhi, v);
+    zlo = std::min(zlo, z), zhi = std::max(zhi, z);
+  }
+  const Eigen::Vector2d mid = 0.5 * (ulo + uhi) * dir + 0.5 * (vlo + vhi) * perp;
+  const Eigen::Vector3d ax = dir.x() * e1 + dir.y() * e2;
+  box->pose = Pose::Identity();
+  box->pose.linear().col(0) = ax;
+  box->pose.linear().col(1) = up.cross(ax);
+  box->pose.linear().col(2) = up;
+  box->pose.translation() = mid.x() * e1 + mid.y() * e2 + 0.5 * (zlo + zhi) * up;
+  box->size = Eigen::Vector3d(uhi - ulo, vhi - vlo, zhi - zlo);
+  return true;
+}
+
 struct FaceCandidate {
   EnvironmentPlane plane;
   bool found = false;
@@ -61,31 +117,20 @@ EnvironmentEstimate segment_environment(const LabelledCloud& cloud, const Enviro
     est.message = "only " + std::to_string(n) + " points in the scene";
     return est;
   }
-  est.scene_box = oriented_bounding_box(cloud.points, o.obb_max_points);
-  // The smallest box of an L-shaped scene (a floor and one wall) is diagonal; the shelf stands
-  // upright, so when no box axis is near gravity use the upright box: CGAL's minimum-area
-  // rectangle of the horizontal projection times the vertical extent.
-  if ((est.scene_box.pose.linear().transpose() * up).cwiseAbs().maxCoeff() <
-      std::cos(o.max_box_tilt_deg * M_PI / 180)) {
-    const Eigen::Vector3d e1 = up.unitOrthogonal(), e2 = up.cross(e1);
-    std::vector<Eigen::Vector2d> flat;
-    flat.reserve(n);
-    double zlo = 1e300, zhi = -1e300;
-    for (const auto& p : cloud.points) {
-      flat.emplace_back(p.dot(e1), p.dot(e2));
-      zlo = std::min(zlo, p.dot(up));
-      zhi = std::max(zhi, p.dot(up));
-    }
-    Eigen::Vector2d size, center, dir;
-    if (min_area_rectangle(flat, &size, &center, &dir)) {
-      const Eigen::Vector3d ax = dir.x() * e1 + dir.y() * e2;
-      est.scene_box.pose.linear().col(0) = ax;
-      est.scene_box.pose.linear().col(1) = up.cross(ax);
-      est.scene_box.pose.linear().col(2) = up;
-      est.scene_box.pose.translation() = center.x() * e1 + center.y() * e2 + 0.5 * (zlo + zhi) * up;
-      est.scene_box.size = Eigen::Vector3d(size.x(), size.y(), zhi - zlo);
-      est.upright_fallback = true;
-    }
+  // The smallest 3D box of an L-shaped scene (a floor and one wall) is diagonal, and CGAL's
+  // search costs a third of perception; the shelf stands upright, so the upright box is the
+  // default and the fallback when CGAL's box has no axis near gravity.
+  bool upright = o.upright_box;
+  if (!upright) {
+    est.scene_box = oriented_bounding_box(cloud.points, o.obb_max_points);
+    upright = (est.scene_box.pose.linear().transpose() * up).cwiseAbs().maxCoeff() <
+              std::cos(o.max_box_tilt_deg * M_PI / 180);
+    est.upright_fallback = upright;
+  }
+  if (upright && !upright_scene_box(cloud.points, up, &est.scene_box)) {
+    est.status = EnvironmentStatus::kTooFewPoints;
+    est.message = "the scene's points span no area across gravity";
+    return est;
   }
   const Eigen::Matrix3d A = est.scene_box.pose.linear();  // columns: box axes (world)
   const Eigen::Vector3d c = est.scene_box.pose.translation();
@@ -209,6 +254,12 @@ EnvironmentEstimate segment_environment(const LabelledCloud& cloud, const Enviro
         // The surface must face into the box like the face does (a strip of the floor near a
         // side face is not a wall).
         if (normal.dot(inward) < std::cos(o.max_plane_tilt_deg * M_PI / 180)) continue;
+        // Walls (not the top, which the cameras see at a grazing angle) are upright and flat:
+        // see EnvironmentOptions::max_wall_tilt_deg.
+        const bool is_wall = std::string(best->name) != "floor" && std::string(best->name) != "top";
+        if (is_wall && (std::abs(normal.dot(up)) > std::sin(o.max_wall_tilt_deg * M_PI / 180) ||
+                        sigma > o.max_wall_spread + o.max_wall_spread_floor_factor * floor_sigma))
+          continue;
         // A wall bounds the floor: floor seen beyond it means this is an object's face (an
         // object standing at the edge of a shelf without that wall).
         if (std::string(best->name) != "floor") {

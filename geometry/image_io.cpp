@@ -3,26 +3,21 @@
 #include <png.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
-#include <memory>
+
+#include "geometry/atomic_file.h"
 
 namespace shelfplan {
 
 namespace {
 
-struct FileCloser {
-  void operator()(FILE* f) const {
-    if (f) std::fclose(f);
-  }
-};
-
 // Writes rows of `channels` x `bit_depth` samples; 16-bit samples are big-endian in `data`.
 WriteStatus write_png(const std::string& path, int width, int height, int channels, int bit_depth,
                       const std::vector<uint8_t>& data) {
-  std::unique_ptr<FILE, FileCloser> f(std::fopen(path.c_str(), "wb"));
-  if (!f) return {false, "cannot open " + path + " for writing: " + std::strerror(errno)};
+  // Written under a temporary name and renamed on success: a failed or interrupted write never
+  // leaves a truncated PNG under the real name.
+  AtomicFile f(path);
+  if (!f.ok()) return {false, "cannot write " + path + ": " + f.error()};
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   if (!png) return {false, "libpng: png_create_write_struct failed"};
   png_infop info = png_create_info_struct(png);
@@ -45,7 +40,7 @@ WriteStatus write_png(const std::string& path, int width, int height, int channe
     png_write_row(png, const_cast<png_bytep>(data.data() + v * row_bytes));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fflush(f.get()) != 0) return {false, "cannot write " + path};
+  if (!f.commit()) return {false, f.error()};
   return {};
 }
 
@@ -99,8 +94,8 @@ WriteStatus write_ply(const std::string& path, const std::vector<Eigen::Vector3d
                       const std::vector<SegmentLabel>* truth) {
   if (labels.size() != points.size() || (truth && truth->size() != points.size()))
     return {false, "PLY: labels and points differ in length"};
-  std::unique_ptr<FILE, FileCloser> f(std::fopen(path.c_str(), "w"));
-  if (!f) return {false, "cannot open " + path + " for writing: " + std::strerror(errno)};
+  AtomicFile f(path);  // temporary name + rename, as the PNGs
+  if (!f.ok()) return {false, "cannot write " + path + ": " + f.error()};
   std::fprintf(f.get(),
                "ply\nformat ascii 1.0\ncomment shelfplan perception cloud, coloured by segment\n"
                "element vertex %zu\nproperty float x\nproperty float y\nproperty float z\n"
@@ -115,7 +110,7 @@ WriteStatus write_ply(const std::string& path, const std::vector<Eigen::Vector3d
     if (truth) std::fprintf(f.get(), " %u", static_cast<unsigned>((*truth)[i]));
     std::fputc('\n', f.get());
   }
-  if (std::fflush(f.get()) != 0) return {false, "cannot write " + path};
+  if (!f.commit()) return {false, f.error()};
   return {};
 }
 

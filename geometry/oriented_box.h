@@ -1,6 +1,6 @@
 #pragma once
 // Oriented bounding boxes (CGAL's optimal_bounding_box, kept in oriented_box.cpp) and point
-// normals (CGAL jet fitting, in point_normals.cpp), behind plain Eigen types.
+// normals (PCA or CGAL jet fitting, in point_normals.cpp), behind plain Eigen types.
 #include <Eigen/Core>
 #include <vector>
 
@@ -26,10 +26,15 @@ OrientedBox oriented_bounding_box(const std::vector<Eigen::Vector3d>& points,
 bool min_area_rectangle(const std::vector<Eigen::Vector2d>& points, Eigen::Vector2d* size,
                         Eigen::Vector2d* center, Eigen::Vector2d* direction);
 
-// Unit normals by local jet fitting over k nearest neighbours (CGAL jet_estimate_normals),
-// each flipped to face its viewpoint (viewpoints[i], e.g. the camera that saw point i).
+// Unit point normals from the k nearest neighbours of each point, each flipped to face its
+// viewpoint (viewpoints[i], e.g. the camera that saw point i):
+// - kPca: the least-variance direction of the neighbours (exact k nearest on a uniform grid);
+// - kJet: CGAL's jet_estimate_normals (a local quadric through the neighbours), about 15 times
+//   the instructions for the same normals on the planar faces that matter to the fits.
+enum class NormalMethod { kPca, kJet };
 std::vector<Eigen::Vector3d> estimate_normals(const std::vector<Eigen::Vector3d>& points,
                                               const std::vector<Eigen::Vector3d>& viewpoints,
-                                              unsigned k = 12);
+                                              unsigned k = 12,
+                                              NormalMethod method = NormalMethod::kPca);
 
 }  // namespace shelfplan

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "geometry/cpu_clock.h"
 #include "geometry/oriented_box.h"
 
 namespace shelfplan {
@@ -147,6 +148,7 @@ void snap_to_planes(const std::vector<EnvironmentPlane>& planes, const Perceptio
 
 PerceptionResult perceive(const LabelledCloud& cloud, const PerceptionOptions& o) {
   const auto t0 = Clock::now();
+  const double cpu0 = thread_cpu_seconds();
   PerceptionResult r;
   EnvironmentEstimate env = segment_environment(cloud, o.environment, o.up);
   r.planes = env.planes;
@@ -166,6 +168,8 @@ PerceptionResult perceive(const LabelledCloud& cloud, const PerceptionOptions& o
   for (size_t i : object) r.labels[i] = SegmentLabel::kObject;
   r.object_points = static_cast<int>(object.size());
   r.segment_time_s = seconds_since(t0);
+  const double cpu1 = thread_cpu_seconds();
+  r.segment_cpu_s = cpu1 - cpu0;
   if (r.object_points < o.min_object_points) {
     r.status = PerceptionStatus::kNoObject;
     r.message = "no object: " + std::to_string(r.object_points) + " object points";
@@ -177,7 +181,8 @@ PerceptionResult perceive(const LabelledCloud& cloud, const PerceptionOptions& o
   voxel_average(cloud, object, o.object_voxel, &pts, &views);
   pts = stride_subsample(pts, o.max_normal_points);
   views = stride_subsample(views, o.max_normal_points);
-  const std::vector<Eigen::Vector3d> normals = estimate_normals(pts, views, o.normal_neighbours);
+  const std::vector<Eigen::Vector3d> normals =
+      estimate_normals(pts, views, o.normal_neighbours, o.normal_method);
   const std::vector<Plane> planes = environment_planes(r);
   // The robust scale follows the noise measured on the shelf planes.
   FitOptions fo = o.fit;
@@ -190,6 +195,7 @@ PerceptionResult perceive(const LabelledCloud& cloud, const PerceptionOptions& o
       (!r.cuboid.valid || r.cylinder.trimmed_rms < o.cylinder_preference * r.cuboid.trimmed_rms);
   PrimitiveFit chosen = use_cylinder ? r.cylinder : r.cuboid;
   r.fit_time_s = seconds_since(t1);
+  r.fit_cpu_s = thread_cpu_seconds() - cpu1;
   if (!chosen.valid) {
     r.status = PerceptionStatus::kFitFailed;
     r.message = "cuboid: " + r.cuboid.message + "; cylinder: " + r.cylinder.message;

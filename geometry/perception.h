@@ -18,7 +18,8 @@ struct PerceptionOptions {
   FitOptions fit;
   double object_voxel = 0.003;      // m, voxel averaging of the object points
   size_t max_normal_points = 800;   // object points given to the normal estimation and scoring
-  unsigned normal_neighbours = 12;  // k of CGAL's jet fitting
+  unsigned normal_neighbours = 12;  // k of the normal estimation
+  NormalMethod normal_method = NormalMethod::kPca;
   double cluster_distance = 0.012;  // m, Euclidean clustering of object candidates
   int min_object_points = 30;
   // A face (cuboid) or cap / side (cylinder) within this distance of a shelf plane and
@@ -51,7 +52,8 @@ struct PerceptionResult {
   std::vector<SegmentLabel> labels;  // per input point: shelf part, object, clutter
   int object_points = 0;             // after clustering, before voxel averaging
   double noise_sigma = 0;            // m, depth noise measured on the shelf planes
-  double segment_time_s = 0, fit_time_s = 0, total_time_s = 0;
+  double segment_time_s = 0, fit_time_s = 0, total_time_s = 0;  // wall clock
+  double segment_cpu_s = 0, fit_cpu_s = 0;                      // this thread's CPU time
 };
 
 PerceptionResult perceive(const LabelledCloud& cloud, const PerceptionOptions& options = {});

@@ -83,15 +83,17 @@ PerceptionBenchReport run_perception_bench(
   DepthNoise noise;
   noise.sigma = o.noise_sigma;
   if (o.noise_sigma <= 0) noise = DepthNoise::none();
-  std::vector<double> pos, rot, dim, time, cpu, render, segment, fit;
+  std::vector<double> pos, rot, dim, time, cpu, render, segment, fit, render_cpu, segment_cpu,
+      fit_cpu;
   int type_right = 0;
   for (int i = 0; i < o.count; ++i) {
     Shelf shelf;
     PerceptionBenchCase c = sample_bench_scene(o, i, rng, &shelf);
     const uint64_t render_seed = rng();
-    const double cpu0 = process_cpu_seconds(), w0 = wall_seconds();
+    const double cpu0 = process_cpu_seconds(), w0 = wall_seconds(), t0 = thread_cpu_seconds();
     const Observation obs = observe_scene(shelf, c.truth, c.pose, noise, render_seed);
     const double w1 = wall_seconds();
+    c.render_cpu_s = thread_cpu_seconds() - t0;
     const PerceptionResult r = perceive(obs.cloud, o.perception);
     const double w2 = wall_seconds(), cpu1 = process_cpu_seconds();
     c.render_s = w1 - w0;
@@ -99,6 +101,8 @@ PerceptionBenchReport run_perception_bench(
     c.cpu_s = cpu1 - cpu0;
     c.segment_s = r.segment_time_s;
     c.fit_s = r.fit_time_s;
+    c.segment_cpu_s = r.segment_cpu_s;
+    c.fit_cpu_s = r.fit_cpu_s;
     c.cloud_points = static_cast<int>(obs.cloud.size());
     c.status = r.status;
     c.estimate = r.primitive;
@@ -117,6 +121,9 @@ PerceptionBenchReport run_perception_bench(
     render.push_back(c.render_s);
     segment.push_back(c.segment_s);
     fit.push_back(c.fit_s);
+    render_cpu.push_back(c.render_cpu_s);
+    segment_cpu.push_back(c.segment_cpu_s);
+    fit_cpu.push_back(c.fit_cpu_s);
     rep.cases.push_back(c);
     if (progress) progress(i + 1, o.count, rep.cases.back());
   }
@@ -128,6 +135,9 @@ PerceptionBenchReport run_perception_bench(
   rep.render_s = quantiles(render);
   rep.segment_s = quantiles(segment);
   rep.fit_s = quantiles(fit);
+  rep.render_cpu_s = quantiles(render_cpu);
+  rep.segment_cpu_s = quantiles(segment_cpu);
+  rep.fit_cpu_s = quantiles(fit_cpu);
   rep.type_accuracy = o.count > 0 ? static_cast<double>(type_right) / o.count : 0;
   return rep;
 }

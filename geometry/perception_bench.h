@@ -37,7 +37,9 @@ struct PerceptionBenchCase {
   int cloud_points = 0;
   double render_s = 0, perceive_s = 0;  // wall clock
   double segment_s = 0, fit_s = 0;      // wall clock parts of perceive_s
-  double cpu_s = 0;                     // process CPU time of render + perceive
+  // CPU time of the stages (this thread): render + fuse the 3 views, segment, fit.
+  double render_cpu_s = 0, segment_cpu_s = 0, fit_cpu_s = 0;
+  double cpu_s = 0;  // process CPU time of render + perceive
 };
 
 struct Quantiles {
@@ -50,6 +52,7 @@ struct PerceptionBenchReport {
   std::vector<PerceptionBenchCase> cases;
   Quantiles position_mm, rotation_deg, dimension_mm, time_s, cpu_time_s;
   Quantiles render_s, segment_s, fit_s;  // wall-clock stages
+  Quantiles render_cpu_s, segment_cpu_s, fit_cpu_s;
   double type_accuracy = 0;
   int failures = 0;  // scenes where perception returned no estimate
 };

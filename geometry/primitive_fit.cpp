@@ -203,6 +203,160 @@ struct CylinderPlaneResidual {
   }
 };
 
+// The same point residuals with hand-written derivatives (FitOptions::analytic_derivatives).
+// AutoDiff carries an 8- or 10-wide dual number through every operation of every point, which
+// made these two cost functions most of the fits' instructions. The formulas are the exact
+// derivatives of the templated residuals above, branch by branch (tested against them).
+
+// d robustify(s) / ds = |s| / ((1 + s^2 / b^2) * robustify's root).
+inline double robustify_value(double s, double b, double* slope) {
+  const double rho = b * b * std::log1p(s * s / (b * b));
+  const double root = std::sqrt(rho + 1e-30);
+  *slope = std::abs(s) / ((1 + s * s / (b * b)) * root);
+  return s < 0 ? -root : root;
+}
+
+class CuboidPointsCost : public ceres::CostFunction {
+ public:
+  CuboidPointsCost(const std::vector<Eigen::Vector3d>* pts, double scale)
+      : pts_(pts), scale_(scale) {
+    set_num_residuals(static_cast<int>(pts->size()));
+    *mutable_parameter_block_sizes() = {4, 3, 3};
+  }
+  bool Evaluate(double const* const* params, double* residuals, double** jacobians) const override {
+    const double* q = params[0];
+    const Eigen::Vector3d t(params[1][0], params[1][1], params[1][2]);
+    const double* h = params[2];
+    // R(q) as Eigen's toRotationMatrix computes it (no normalisation), with its derivative
+    // in each quaternion entry: one 4-wide dual evaluation per call, not per point.
+    using J4 = ceres::Jet<double, 4>;
+    Eigen::Quaternion<J4> qj(J4(q[3], 3), J4(q[0], 0), J4(q[1], 1), J4(q[2], 2));
+    const Eigen::Matrix<J4, 3, 3> Rj = qj.toRotationMatrix();
+    Eigen::Matrix3d R;
+    Eigen::Matrix3d dRt[4];  // d(R^T)/dq_k
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        R(i, j) = Rj(i, j).a;
+        for (int k = 0; k < 4; ++k) dRt[k](j, i) = Rj(i, j).v[k];
+      }
+    const Eigen::Matrix3d Rt = R.transpose();
+    for (size_t n = 0; n < pts_->size(); ++n) {
+      const Eigen::Vector3d d = (*pts_)[n] - t;
+      const Eigen::Vector3d x = Rt * d;
+      // Signed distance to the box and its gradient in the object frame (ds/dx) and in h.
+      Eigen::Vector3d qd, sgn;
+      for (int i = 0; i < 3; ++i) {
+        sgn[i] = x[i] < 0 ? -1 : 1;
+        qd[i] = std::abs(x[i]) - h[i];
+      }
+      Eigen::Vector3d ds_dq = Eigen::Vector3d::Zero();  // ds / d qd_i
+      double sd = 0, outside_sq = 0;
+      for (int i = 0; i < 3; ++i)
+        if (qd[i] > 0) outside_sq += qd[i] * qd[i];
+      if (outside_sq > 0) {
+        sd = std::sqrt(outside_sq);
+        for (int i = 0; i < 3; ++i)
+          if (qd[i] > 0) ds_dq[i] = qd[i] / sd;
+      } else {
+        int m = 0;
+        if (qd[1] > qd[m]) m = 1;
+        if (qd[2] > qd[m]) m = 2;
+        sd = qd[m];
+        ds_dq[m] = 1;
+      }
+      double slope = 0;
+      residuals[n] = robustify_value(sd, scale_, &slope);
+      if (!jacobians) continue;
+      const Eigen::Vector3d ds_dx = ds_dq.cwiseProduct(sgn);
+      if (jacobians[0])
+        for (int k = 0; k < 4; ++k) jacobians[0][4 * n + k] = slope * ds_dx.dot(dRt[k] * d);
+      if (jacobians[1]) {
+        const Eigen::Vector3d g = -slope * (R * ds_dx);
+        for (int j = 0; j < 3; ++j) jacobians[1][3 * n + j] = g[j];
+      }
+      if (jacobians[2])
+        for (int i = 0; i < 3; ++i) jacobians[2][3 * n + i] = -slope * ds_dq[i];
+    }
+    return true;
+  }
+
+ private:
+  const std::vector<Eigen::Vector3d>* pts_;
+  double scale_;
+};
+
+class CylinderPointsCost : public ceres::CostFunction {
+ public:
+  CylinderPointsCost(const std::vector<Eigen::Vector3d>* pts, double scale)
+      : pts_(pts), scale_(scale) {
+    set_num_residuals(static_cast<int>(pts->size()));
+    *mutable_parameter_block_sizes() = {3, 3, 2};
+  }
+  bool Evaluate(double const* const* params, double* residuals, double** jacobians) const override {
+    const Eigen::Vector3d a(params[0][0], params[0][1], params[0][2]);
+    const Eigen::Vector3d t(params[1][0], params[1][1], params[1][2]);
+    const double r = params[2][0], hh = params[2][1];
+    for (size_t n = 0; n < pts_->size(); ++n) {
+      const Eigen::Vector3d x = (*pts_)[n] - t;
+      const double z = a.dot(x);
+      const Eigen::Vector3d w = x - z * a;
+      const double radial = std::sqrt(w.squaredNorm() + 1e-14);
+      const double sz = z < 0 ? -1 : 1;
+      const double A = radial - r, B = sz * z - hh;
+      // s and its partial derivatives in A and B.
+      double sd = 0, dA = 0, dB = 0;
+      if (A > 0 && B > 0) {
+        sd = std::sqrt(A * A + B * B);
+        dA = A / sd;
+        dB = B / sd;
+      } else if (A > 0) {
+        sd = A, dA = 1;
+      } else if (B > 0) {
+        sd = B, dB = 1;
+      } else if (A > B) {
+        sd = A, dA = 1;
+      } else {
+        sd = B, dB = 1;
+      }
+      double slope = 0;
+      residuals[n] = robustify_value(sd, scale_, &slope);
+      if (!jacobians) continue;
+      const Eigen::Vector3d wn = w / radial;
+      const double wa = wn.dot(a);
+      // d radial / da = -(wn.a) x - z wn; d|z|/da = sz x.
+      // d radial / dt = -wn + (wn.a) a;   d|z|/dt = -sz a.
+      if (jacobians[0]) {
+        const Eigen::Vector3d g = slope * (dA * (-wa * x - z * wn) + dB * sz * x);
+        for (int j = 0; j < 3; ++j) jacobians[0][3 * n + j] = g[j];
+      }
+      if (jacobians[1]) {
+        const Eigen::Vector3d g = slope * (dA * (-wn + wa * a) - dB * sz * a);
+        for (int j = 0; j < 3; ++j) jacobians[1][3 * n + j] = g[j];
+      }
+      if (jacobians[2]) {
+        jacobians[2][2 * n + 0] = -slope * dA;
+        jacobians[2][2 * n + 1] = -slope * dB;
+      }
+    }
+    return true;
+  }
+
+ private:
+  const std::vector<Eigen::Vector3d>* pts_;
+  double scale_;
+};
+
+template <typename Residual>
+struct AnalyticCost;
+template <>
+struct AnalyticCost<CuboidPointsResidual> {
+  using type = CuboidPointsCost;
+};
+template <>
+struct AnalyticCost<CylinderPointsResidual> {
+  using type = CylinderPointsCost;
+};
+
 ceres::Solver::Options solver_options(int iterations) {
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
@@ -225,10 +379,13 @@ void solve_shape(const std::vector<Eigen::Vector3d>& pts, const std::vector<Plan
   const double lo = 0.5 * o.min_dimension, hi = 0.5 * o.max_dimension;
   for (int i = 0; i < kDims; ++i) dims[i] = std::clamp(dims[i], lo, hi);
   ceres::Problem problem;
-  problem.AddResidualBlock(
-      new ceres::AutoDiffCostFunction<PointsResidual, ceres::DYNAMIC, kRot, 3, kDims>(
-          new PointsResidual{&pts, o.robust_scale}, static_cast<int>(pts.size())),
-      nullptr, rot, t, dims);
+  ceres::CostFunction* points_cost =
+      o.analytic_derivatives
+          ? static_cast<ceres::CostFunction*>(
+                new typename AnalyticCost<PointsResidual>::type(&pts, o.robust_scale))
+          : new ceres::AutoDiffCostFunction<PointsResidual, ceres::DYNAMIC, kRot, 3, kDims>(
+                new PointsResidual{&pts, o.robust_scale}, static_cast<int>(pts.size()));
+  problem.AddResidualBlock(points_cost, nullptr, rot, t, dims);
   const double w_plane = o.plane_weight * std::sqrt(static_cast<double>(pts.size()));
   for (const auto& pl : planes)
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PlaneResidual, 1, kRot, 3, kDims>(
@@ -236,9 +393,9 @@ void solve_shape(const std::vector<Eigen::Vector3d>& pts, const std::vector<Plan
                              nullptr, rot, t, dims);
   SizePrior prior{kDims, {0, 0, 0}, o.size_prior_weight};
   for (int i = 0; i < kDims; ++i) prior.target[i] = dims[i];
-  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SizePrior, kDims, kDims>(
-                               new SizePrior(prior)),
-                           nullptr, dims);
+  problem.AddResidualBlock(
+      new ceres::AutoDiffCostFunction<SizePrior, kDims, kDims>(new SizePrior(prior)), nullptr,
+      dims);
   problem.SetManifold(rot, manifold);
   for (int i = 0; i < kDims; ++i) {
     problem.SetParameterLowerBound(dims, i, lo);

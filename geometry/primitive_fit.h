@@ -25,6 +25,9 @@ struct FitOptions {
   double size_prior_weight = 0.3;  // pulls unobserved dimensions to the projected extents
   double plane_weight = 30.0;      // no-penetration of the shelf planes
   size_t max_points = 300;         // points used by the refinement (even subsample)
+  // Hand-written derivatives of the point residuals (exact, as AutoDiff's; several times
+  // fewer instructions). false = Ceres AutoDiff, kept to test the derivatives against.
+  bool analytic_derivatives = true;
 };
 
 struct PrimitiveFit {

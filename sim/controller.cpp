@@ -123,9 +123,15 @@ Eigen::VectorXd CartesianController::torques(const Eigen::VectorXd& q, const Eig
     const Eigen::MatrixXd Jpinv = Ja.transpose() * JJt.inverse();  // arm x 6
     const Eigen::MatrixXd N =
         Eigen::MatrixXd::Identity(arm_dofs_, arm_dofs_) - Ja.transpose() * Jpinv.transpose();
-    const Eigen::VectorXd t0 =
+    Eigen::VectorXd t0 =
         options_.nullspace_stiffness * (posture_.head(arm_dofs_) - q.head(arm_dofs_)) -
         options_.nullspace_damping * qd.head(arm_dofs_);
+    for (int d = 0; d < arm_dofs_; ++d) {
+      const RobotLink& l = model_.link(model_.dof_link(d));
+      const double zone = options_.joint_limit_zone, k = options_.joint_limit_stiffness;
+      if (q[d] < l.lower + zone) t0[d] += k * (l.lower + zone - q[d]);
+      if (q[d] > l.upper - zone) t0[d] -= k * (q[d] - l.upper + zone);
+    }
     tau.head(arm_dofs_) += N * t0;
   }
   tau += model_.inverse_dynamics(base_, q, options_.compensate_coriolis ? qd : zero, zero, gravity);

@@ -43,6 +43,17 @@ struct CartesianControllerOptions {
   bool velocity_feedforward = false;
   double nullspace_stiffness = 10;  // N m/rad towards the posture, projected out of the task
   double nullspace_damping = 1.0;   // N m s/rad
+  // Joint-limit push-back, also in the null space: a joint within joint_limit_zone of a limit
+  // gets joint_limit_stiffness × (how far inside the zone) away from it. The posture term alone
+  // is too weak to keep the redundant joint off a limit while the hand is carried with a push
+  // (joint 5 on a can push, joint 2 on an approach reached their limits: joint_limit faults).
+  // Narrow and stiff: the planner keeps 0.02 rad from the limits, the fault is at 0.005 rad, so
+  // the push-back acts only in between. A wide zone (0.2 rad at 50 N m/rad) acted on planned
+  // paths too and its null-space torque, not dynamically consistent, shook the hand by 1 cm
+  // (fingers on the floor); bench-labels, 2026-12-20: 0.2/50 and 0.1/50 left the can push on
+  // joint 5's limit, 0.05/200 made it, and no case got worse.
+  double joint_limit_zone = 0.05;        // rad
+  double joint_limit_stiffness = 200.0;  // N m/rad
   // The target is kept at most this far from the hand, so a blocked hand does not wind up an
   // unbounded force.
   double max_position_lead = 0.05;  // m

@@ -5,6 +5,7 @@
 
 #include "geometry/cpu_clock.h"
 #include "sim/hfvc_approach.h"
+#include "sim/hfvc_skill_problem.h"
 #include "sim/panda.h"
 #include "sim/skill_runner.h"
 
@@ -94,17 +95,7 @@ Outcome execute_hfvc(World& world, const HfvcParameter& p, const SkillOptions& o
   // 1. Everything that can be decided before moving: the synthesis at the start pose, then the
   // hand's way to the pre-contact pose and through the whole motion (sim/hfvc_approach.h).
   run.set_phase("plan");
-  HfvcProblem problem;
-  problem.name = p.label;
-  problem.primitive = world.spec().object.primitive;
-  problem.mass = world.spec().object.mass;
-  problem.shelf = world.spec().shelf;
-  problem.current = run.estimate_object_pose();
-  problem.subgoal = p.subgoal;
-  problem.hand = HandContact::at(p.contact_point, p.contact_normal.normalized());
-  problem.env_friction = world.spec().object.friction;
-  problem.hand_friction = assumed_hand_friction(world.options().finger_friction,
-                                                problem.env_friction, o.hand_friction_factor);
+  const HfvcProblem problem = hfvc_skill_problem(world, p, o, run.estimate_object_pose());
   HfvcSynthesizer synth(problem, o.hfvc);
   auto arrived = [&](const Pose& est) {
     return (est.translation() - p.subgoal.translation()).norm() < o.arrived_position &&
@@ -157,7 +148,10 @@ Outcome execute_hfvc(World& world, const HfvcParameter& p, const SkillOptions& o
   bool touched = false;
   for (long k = 0; k < max_steps; ++k) {
     if (!run.cartesian_step()) return done();
-    if (world.ft_filtered().head<3>().norm() > o.contact_force) {
+    const Pose& T = world.object_pose();
+    if (world.ft_filtered().head<3>().norm() > o.contact_force ||
+        (T.translation() - T_O.translation()).norm() >= o.contact_motion ||
+        rotation_angle(T_O.linear().transpose() * T.linear()) >= o.contact_rotation) {
       touched = true;
       break;
     }

@@ -27,6 +27,8 @@ struct HfvcParameter {
 Outcome execute_hfvc(World& world, const HfvcParameter& parameter, const SkillOptions& options,
                      ExecutionLog* log = nullptr);
 
+// The synthesis problem execute_hfvc solves: sim/hfvc_skill_problem.h.
+
 // The hand-object friction the synthesiser is told: `factor` times the pads' true friction, so
 // the force QP keeps a margin of normal force, but above the object-shelf friction whenever the
 // pads have more (else a top slide would be infeasible on paper only).

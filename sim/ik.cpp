@@ -129,6 +129,10 @@ IkResult solve_ik(const RobotModel& model, const Pose& base, int link, const Pos
       }
     }
   }
+  // Starts already solved from: the same start gives the same answer (Ceres is deterministic
+  // here), so a repeat, e.g. the posture when the caller seeds with the posture, is skipped.
+  // Skipping draws nothing from `rng`: the random starts stay the same sequence.
+  std::vector<std::vector<double>> tried;
   for (int s = 0; s < o.seeds; ++s) {
     Eigen::VectorXd q0 = seed;
     if (s == 1) q0.head(n) = posture.head(n);
@@ -139,6 +143,8 @@ IkResult solve_ik(const RobotModel& model, const Pose& base, int link, const Pos
     std::vector<double> x(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i)
       x[static_cast<size_t>(i)] = std::clamp(q0[i], lo[i] + o.limit_margin, hi[i] - o.limit_margin);
+    if (std::find(tried.begin(), tried.end(), x) != tried.end()) continue;
+    tried.push_back(x);
     // Two passes: with the posture term (picks the solution near the posture), then without
     // it, so the posture never trades against the pose error.
     for (const double wp : {o.posture_weight, 0.0}) {
@@ -167,7 +173,7 @@ IkResult solve_ik(const RobotModel& model, const Pose& base, int link, const Pos
     const Pose T = model.link_pose(base, q, link);
     const double pe = (T.translation() - target.translation()).norm();
     const double re = Eigen::AngleAxisd(target.linear().transpose() * T.linear()).angle();
-    best.seeds_tried = s + 1;
+    best.seeds_tried = static_cast<int>(tried.size());
     const bool reached = pe <= o.position_tolerance && re <= o.rotation_tolerance;
     if (reached) {
       any_reached = true;

@@ -19,7 +19,9 @@ struct IkOptions {
   double limit_margin = 0.02;        // rad kept from every joint limit
   double position_tolerance = 1e-3;  // m
   double rotation_tolerance = 5e-3;  // rad
-  int seeds = 12;  // the given seed, the posture, then uniform random configurations
+  // Starts: the given seed, the posture, then uniform random configurations; a start equal to
+  // an earlier one (the posture given as the seed) is skipped, not solved twice.
+  int seeds = 12;
   uint64_t random_seed = 1;
   int max_iterations = 60;
   // Try a few damped least-squares steps from the seed first (joint limits clamped), and take
@@ -35,7 +37,7 @@ struct IkResult {
   IkStatus status = IkStatus::kNotReached;
   Eigen::VectorXd q;  // full configuration (unmoved joints copied from the seed)
   double position_error = 0, rotation_error = 0;
-  int seeds_tried = 0;
+  int seeds_tried = 0;  // starts actually solved from (repeats skipped)
   std::string message;
   bool ok() const { return status == IkStatus::kSolved; }
 };

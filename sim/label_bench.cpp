@@ -194,10 +194,10 @@ std::vector<LabelCase> label_bench_cases() {
   return out;
 }
 
-LabelCaseResult run_label_case(const LabelCase& c, const SkillOptions& options) {
+LabelCaseResult run_label_case(const LabelCase& c, const SkillOptions& options, ExecutionLog* log) {
   World world(c.spec, c.world);
   LabelCaseResult r;
-  r.outcome = execute_hfvc(world, c.parameter, options);
+  r.outcome = execute_hfvc(world, c.parameter, options, log);
   r.half_way = r.outcome.add_to_subgoal <= 0.5 * r.outcome.add_start_to_subgoal;
   return r;
 }

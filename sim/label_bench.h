@@ -40,7 +40,8 @@ struct LabelBenchSummary {
   double median_cpu_s = 0;                            // per execution
 };
 
-LabelCaseResult run_label_case(const LabelCase& c, const SkillOptions& options);
+LabelCaseResult run_label_case(const LabelCase& c, const SkillOptions& options,
+                               ExecutionLog* log = nullptr);
 LabelBenchSummary summarize_label_bench(const std::vector<LabelCase>& cases,
                                         const std::vector<LabelCaseResult>& results);
 

@@ -18,7 +18,7 @@ class World;
 
 // The largest pose-estimate noise the command line accepts: a 1 m / 180 deg standard deviation
 // is no estimate at all, and much larger values only overflow the pose arithmetic.
-constexpr double kMaxPoseNoisePosition = 1.0;  // m
+constexpr double kMaxPoseNoisePosition = 1.0;   // m
 constexpr double kMaxPoseNoiseRotation = M_PI;  // rad
 
 struct SkillOptions {
@@ -39,6 +39,16 @@ struct SkillOptions {
   double approach_speed = 0.03;      // m/s
   double approach_overshoot = 0.03;  // m past the contact point before giving up
   double contact_force = 1.0;        // N on the filtered F/T reading = contact
+  // A light object (a 28 g foam brick) slides away under the approaching hand before the F/T
+  // reading reaches contact_force: the object moving this far (or turning contact_rotation) from
+  // where it stood is contact too (the hand is the only thing that can have moved it).
+  double contact_motion = 0.001;               // m
+  double contact_rotation = 1.0 * M_PI / 180;  // rad
+  // The hand contact the synthesiser assumes: a fingertip touches with a small patch, not a
+  // point, so it can resist a little torsion about the normal and the yaw a point push leaves
+  // free; hand_patch_points on a circle of hand_patch_radius (<= 1 point: a point contact).
+  double hand_patch_radius = 0.005;  // m
+  int hand_patch_points = 4;
   // HFVC loop.
   int synthesis_period = 1;  // control steps per re-synthesis (1 = every step)
   double stall_time = 0.1;   // s without improvement of position or rotation = done
@@ -69,6 +79,11 @@ struct SkillOptions {
   double arrived_position = 0.01;              // m
   double arrived_rotation = 5.0 * M_PI / 180;  // rad
   // After the skill.
+  // Before the retreat the hand is braked to rest where it is (a hold on its current pose), at
+  // most brake_time_limit: retreating from a hand still moving with the push carried its
+  // momentum into the shelf (robot_shelf_collision after successful pushes).
+  double brake_speed = 0.005;      // m/s of the TCP = at rest
+  double brake_time_limit = 0.25;  // s
   double retreat_distance = 0.02;  // m back along the approach
   double settle_time = 0.3;        // s of holding after a pick-and-place before the retreat
   // The outcome is read once the object has been below these speeds for rest_window, or after
@@ -106,9 +121,15 @@ struct SkillOptions {
   HfvcOptions hfvc = fast_hfvc_options();
   // shelfplan-gi with pyramid cones: ~45 µs per synthesis, nlopt-slsqp ~0.5 ms, Ipopt ~18 ms
   // (docs/hfvc.md, docs/sim.md).
+  // Contact modes: the library's 0.5 mm stick/separation tolerances are far below the
+  // pose-estimate error the skill acts on (perception ~0.4 mm median, several mm at worst, and
+  // the object's own wobble under the hand), so modes flipped between syntheses; 3 mm here.
+  static constexpr double kSkillModeTolerance = 0.003;  // m
   static HfvcOptions fast_hfvc_options() {
     HfvcOptions h;
     h.solver = "shelfplan-gi";
+    h.contacts.stick_tolerance = kSkillModeTolerance;
+    h.contacts.separation_tolerance = kSkillModeTolerance;
     return h;
   }
   PreconditionThresholds thresholds;

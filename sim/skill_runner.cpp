@@ -270,6 +270,8 @@ void SkillRunner::finish(double retreat_distance) {
   const bool was_faulted = faulted();
   record_faults_ = !was_faulted;
   if (retreat_distance > 0) {
+    phase_ = "brake";
+    brake_hand();
     phase_ = "retreat";
     Pose back = world_.tcp_pose();
     back.translation() -= retreat_distance * back.linear().col(2);
@@ -280,6 +282,19 @@ void SkillRunner::finish(double retreat_distance) {
   // Nothing moved yet (e.g. no approach): the world was never stepped, read it as it is.
   if (outcome_->steps > 0) wait_for_rest();
   record_faults_ = true;
+}
+
+void SkillRunner::brake_hand() {
+  // Hold the pose the hand has now (no force, no commanded velocity) until it is at rest: the
+  // impedance stops it within a few mm instead of the retreat's straight line starting from a
+  // hand that still moves with the push.
+  cartesian_.reset(world_.tcp_pose(), world_.q());
+  const double dt = world_.options().dt;
+  const long cap = std::lround(options_.brake_time_limit / dt);
+  for (long k = 0; k < cap; ++k) {
+    if (world_.tcp_twist().head<3>().norm() < options_.brake_speed && k > 0) break;
+    if (!cartesian_step() && record_faults_) break;
+  }
 }
 
 void SkillRunner::wait_for_rest() {

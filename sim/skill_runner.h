@@ -72,6 +72,7 @@ class SkillRunner {
   bool check_faults(bool saturated);
   void log_row(const Eigen::VectorXd& tau, bool cartesian);
   bool step_impl(const Eigen::VectorXd& tau, bool saturated, bool cartesian);
+  void brake_hand();  // SkillOptions::brake_*
   void wait_for_rest();
 
   World& world_;

@@ -1,7 +1,8 @@
 // `shelfplan bench-labels [--case NAME] [--json OUT]`: runs the hand-designed label check
 // (sim/label_bench.h) and prints one row per case and the summary the issue asks for: no
 // expected failure satisfied, >= 10 of 12 expected successes satisfied, no satisfied label
-// without half-way progress. Exit 1 when a target is missed.
+// without half-way progress. Exit 1 when a target is missed. `--log DIR` writes each case's
+// execution log (every step, as `execute --log`) to DIR/CASE.csv.
 #include <cstdio>
 
 #include "engine/cli/command.h"
@@ -16,6 +17,7 @@ class BenchLabelsCommand : public Command {
  public:
   void configure(CLI::App& app) override {
     app.add_option("--case", only_, "Run only the case with this name");
+    add_output_directory(app, "--log", log_dir_, "Directory for one CSV execution log per case");
   }
 
   int run(const CommonOptions& common) override {
@@ -29,6 +31,10 @@ class BenchLabelsCommand : public Command {
     }
     SkillOptions options;
     if (!common.solver.empty()) options.hfvc.solver = common.solver;
+    if (!log_dir_.empty()) {
+      ensure_output_directory(log_dir_, "--log");
+      options.log_period = 1;
+    }
     const Progress progress(common.quiet);
     std::vector<LabelCaseResult> results;
     nlohmann::json rows = nlohmann::json::array();
@@ -36,7 +42,10 @@ class BenchLabelsCommand : public Command {
                 "status", "label", "ADD0 mm", "ADD mm", "prog%", "rest s", "CPU s", "message");
     for (size_t i = 0; i < cases.size(); ++i) {
       progress.step(i + 1, cases.size(), cases[i].name);
-      results.push_back(run_label_case(cases[i], options));
+      ExecutionLog log;
+      results.push_back(run_label_case(cases[i], options, log_dir_.empty() ? nullptr : &log));
+      if (!log_dir_.empty())
+        write_text_file(log_dir_ + "/" + cases[i].name + ".csv", log.to_csv(), "--log");
       const Outcome& o = results.back().outcome;
       const double prog =
           o.add_start_to_subgoal > 0 ? 100 * (1 - o.add_to_subgoal / o.add_start_to_subgoal) : 0;
@@ -89,7 +98,7 @@ class BenchLabelsCommand : public Command {
   }
 
  private:
-  std::string only_;
+  std::string only_, log_dir_;
 };
 
 }  // namespace

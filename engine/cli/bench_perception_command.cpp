@@ -71,11 +71,14 @@ class BenchPerceptionCommand : public Command {
     } else {
       std::printf("%-28s %10s %10s %10s  (no scene was perceived)\n", "errors", "-", "-", "-");
     }
-    row("time per scene, wall (ms)", rep.time_s, 1000);
     row("time per scene, CPU (ms)", rep.cpu_time_s, 1000);
-    row("  render 3 views (ms)", rep.render_s, 1000);
-    row("  segment (ms)", rep.segment_s, 1000);
-    row("  fit (ms)", rep.fit_s, 1000);
+    row("  render 3 views, CPU (ms)", rep.render_cpu_s, 1000);
+    row("  segment, CPU (ms)", rep.segment_cpu_s, 1000);
+    row("  fit, CPU (ms)", rep.fit_cpu_s, 1000);
+    row("time per scene, wall (ms)", rep.time_s, 1000);
+    row("  render 3 views, wall (ms)", rep.render_s, 1000);
+    row("  segment, wall (ms)", rep.segment_s, 1000);
+    row("  fit, wall (ms)", rep.fit_s, 1000);
     std::printf("type accuracy                %9.1f %%\n", 100 * rep.type_accuracy);
     std::printf("failures (no estimate)       %10d of %d%s\n", rep.failures, o.count,
                 rep.failures ? "  (errors above are over the perceived scenes only)" : "");
@@ -106,28 +109,38 @@ class BenchPerceptionCommand : public Command {
                          {"rotation_error_deg", c.errors.rotation_deg},
                          {"max_dimension_error_mm", c.errors.max_dimension_mm},
                          {"time_s", c.render_s + c.perceive_s},
-                         {"cpu_time_s", c.cpu_s}});
-      write_json_file(common.json_path, {{"scenes", o.count},
-                                         {"seed", o.seed},
-                                         {"noise_sigma", o.noise_sigma},
-                                         {"perceived", estimated},
-                                         {"median_position_error_mm", err(rep.position_mm.median)},
-                                         {"p95_position_error_mm", err(rep.position_mm.p95)},
-                                         {"median_rotation_error_deg", err(rep.rotation_deg.median)},
-                                         {"p95_rotation_error_deg", err(rep.rotation_deg.p95)},
-                                         {"median_dimension_error_mm", err(rep.dimension_mm.median)},
-                                         {"p95_dimension_error_mm", err(rep.dimension_mm.p95)},
-                                         {"type_accuracy", rep.type_accuracy},
-                                         {"failures", rep.failures},
-                                         {"median_time_s", rep.time_s.median},
-                                         {"p95_time_s", rep.time_s.p95},
-                                         {"median_cpu_time_s", rep.cpu_time_s.median},
+                         {"cpu_time_s", c.cpu_s},
+                         {"render_cpu_s", c.render_cpu_s},
+                         {"segment_cpu_s", c.segment_cpu_s},
+                         {"fit_cpu_s", c.fit_cpu_s}});
+      write_json_file(common.json_path,
+                      {{"scenes", o.count},
+                       {"seed", o.seed},
+                       {"noise_sigma", o.noise_sigma},
+                       {"perceived", estimated},
+                       {"median_position_error_mm", err(rep.position_mm.median)},
+                       {"p95_position_error_mm", err(rep.position_mm.p95)},
+                       {"median_rotation_error_deg", err(rep.rotation_deg.median)},
+                       {"p95_rotation_error_deg", err(rep.rotation_deg.p95)},
+                       {"median_dimension_error_mm", err(rep.dimension_mm.median)},
+                       {"p95_dimension_error_mm", err(rep.dimension_mm.p95)},
+                       {"type_accuracy", rep.type_accuracy},
+                       {"failures", rep.failures},
+                       {"median_time_s", rep.time_s.median},
+                       {"p95_time_s", rep.time_s.p95},
+                       {"median_cpu_time_s", rep.cpu_time_s.median},
+                       {"p95_cpu_time_s", rep.cpu_time_s.p95},
                        {"median_render_time_s", rep.render_s.median},
                        {"median_segment_time_s", rep.segment_s.median},
                        {"median_fit_time_s", rep.fit_s.median},
-                                         {"position_error_mm", estimated > 0 ? quantiles_json(rep.position_mm) : nlohmann::json()},
-                                         {"rotation_error_deg", estimated > 0 ? quantiles_json(rep.rotation_deg) : nlohmann::json()},
-                                         {"cases", cases}});
+                       {"median_render_cpu_s", rep.render_cpu_s.median},
+                       {"median_segment_cpu_s", rep.segment_cpu_s.median},
+                       {"median_fit_cpu_s", rep.fit_cpu_s.median},
+                       {"position_error_mm",
+                        estimated > 0 ? quantiles_json(rep.position_mm) : nlohmann::json()},
+                       {"rotation_error_deg",
+                        estimated > 0 ? quantiles_json(rep.rotation_deg) : nlohmann::json()},
+                       {"cases", cases}});
     }
     if (rep.failures > 0) {
       std::fprintf(stderr, "perception failed on %d of %d scenes (see --cases)\n", rep.failures,

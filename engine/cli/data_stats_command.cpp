@@ -16,7 +16,8 @@ class DataStatsCommand : public Command {
  public:
   void configure(CLI::App& app) override {
     app.add_option("dir", dir_, "gen-data output directory")->required();
-    app.add_option("--png", png_, "Write fig8_success_add.png and fig9_add_histograms.png here");
+    add_output_directory(app, "--png", png_,
+                         "Write fig8_success_add.png and fig9_add_histograms.png here");
   }
 
   int run(const CommonOptions& common) override {
@@ -24,11 +25,6 @@ class DataStatsCommand : public Command {
     const std::vector<std::string> files = dataset_shard_files(dir_);
     if (files.empty())
       throw InputError(dir_, 0, 0, "dir", "no shard files (shard-IIIII-of-KKKKK.h5)");
-    if (!png_.empty()) {
-      std::error_code ec;
-      std::filesystem::create_directories(png_, ec);
-      if (ec) throw InputError(png_, 0, 0, "--png", "cannot create directory: " + ec.message());
-    }
     DataStatsBuilder builder;
     for (size_t i = 0; i < files.size(); ++i) {
       Dataset d;
@@ -46,6 +42,7 @@ class DataStatsCommand : public Command {
     const DataStats stats = builder.finish();
     std::fputs(data_stats_table(stats).c_str(), stdout);
     if (!png_.empty()) {
+      ensure_output_directory(png_, "--png");
       const PlotResult r = write_data_stats_plots(stats, png_);
       if (!r.ok) throw InputError(png_, 0, 0, "--png", r.message);
       for (const std::string& f : r.files) std::printf("wrote %s\n", f.c_str());

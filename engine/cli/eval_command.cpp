@@ -8,6 +8,7 @@
 #include "engine/cli/command.h"
 #include "engine/cli/eval_runner.h"
 #include "engine/cli/output.h"
+#include "engine/cli/solve_options.h"
 #include "engine/planner/method.h"
 #include "engine/task_problem.h"
 #include "geometry/input_error.h"
@@ -17,64 +18,38 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  size_t a = 0;
-  while (a <= s.size()) {
-    const size_t b = std::min(s.find(',', a), s.size());
-    if (b > a) out.push_back(s.substr(a, b - a));
-    a = b + 1;
-  }
-  return out;
-}
-
 class EvalCommand : public Command {
  public:
   void configure(CLI::App& app) override {
     app.add_option("dir", dir_, "Directory of task files (*.yaml), e.g. from `shelfplan suite`")
         ->required();
     app.add_option("--methods", methods_, "Comma-separated methods (default: all)");
-    app.add_option("--jobs", jobs_, "Worker processes at a time")->check(CLI::Range(1, 64));
-    app.add_option("--runs", runs_dir_,
-                   "Directory of per-run records (resumed: existing records are kept); default "
-                   "DIR/../eval-runs-<name of DIR>");
-    app.add_option("--markdown", markdown_, "Write the tables as Markdown");
-    app.add_option("--png", png_, "Directory for plots (gnuplot)");
+    app.add_option("--jobs", worker_.jobs, "Worker processes at a time")->check(CLI::Range(1, 64));
+    add_output_directory(app, "--runs", runs_dir_,
+                         "Directory of per-run records (resumed: existing records are kept); "
+                         "default DIR/../eval-runs-<name of DIR>");
+    add_output_file(app, "--markdown", markdown_, "Write the tables as Markdown");
+    add_output_directory(app, "--png", png_, "Directory for plots (gnuplot)");
     app.add_option("--shard", shard_,
                    "Run only slice I of K (0 <= I < K) of the task x method runs");
-    app.add_option("--model", model_, "Learned model file for the learned methods");
-    app.add_option("--budget", budget_, "Planning budget per call (s; default: each task's)")
-        ->check(CLI::Range(0.01, 1e4));
-    app.add_option("--max-actions", max_actions_, "Executed actions per run before giving up")
-        ->check(CLI::Range(1, 100));
-    app.add_option("--time-limit", time_limit_, "Wall clock per run (s)")
-        ->check(CLI::Range(1.0, 1e6));
+    add_model_options(app, &worker_.run);
+    add_run_limit_options(app, &worker_.run);
     app.add_flag("--no-run", no_run_, "Only aggregate the records on disk (e.g. merged shards)");
   }
 
   int run(const CommonOptions& common) override {
-    const std::vector<std::string> methods = methods_.empty() ? method_names() : split(methods_);
-    for (const std::string& m : methods)
-      if (!find_method(m))
-        throw InputError("--methods", 0, 0, "--methods", "unknown method '" + m + "'");
+    if (runs_dir_.empty())
+      runs_dir_ = (fs::path(dir_).lexically_normal().parent_path() /
+                   ("eval-runs-" + fs::path(dir_).lexically_normal().filename().string()))
+                      .string();
+    check_output_directory(runs_dir_, "--runs");  // the default is known only now
+    const std::vector<std::string> methods = parse_methods(methods_, method_names());
     int shard_i = 0, shard_k = 1;
     if (!shard_.empty() && (std::sscanf(shard_.c_str(), "%d/%d", &shard_i, &shard_k) != 2 ||
                             shard_k < 1 || shard_i < 0 || shard_i >= shard_k))
       throw InputError("--shard", 0, 0, "--shard",
                        "expected I/K with 0 <= I < K, got '" + shard_ + "'");
-    if (!fs::is_directory(dir_)) throw InputError(dir_, 0, 0, "dir", "not a directory");
-    std::vector<std::string> files;
-    for (const auto& e : fs::directory_iterator(dir_))
-      if (e.path().extension() == ".yaml") files.push_back(e.path().string());
-    std::sort(files.begin(), files.end());
-    if (files.empty()) throw InputError(dir_, 0, 0, "dir", "no *.yaml task files");
-    if (runs_dir_.empty())
-      runs_dir_ = (fs::path(dir_).lexically_normal().parent_path() /
-                   ("eval-runs-" + fs::path(dir_).lexically_normal().filename().string()))
-                      .string();
-    std::error_code ec;
-    fs::create_directories(runs_dir_, ec);
-    if (ec) throw InputError(runs_dir_, 0, 0, "--runs", "cannot create directory: " + ec.message());
+    const std::vector<std::string> files = task_files(dir_);
     std::vector<EvalRun> all;
     std::vector<std::string> looser;
     for (const std::string& f : files) {
@@ -88,6 +63,7 @@ class EvalCommand : public Command {
         all.push_back({f, stem, m, t.tags, base + ".json", base + ".log"});
       }
     }
+    ensure_output_directory(runs_dir_, "--runs");  // every task file has been read
     for (const std::string& f : looser)
       std::fprintf(stderr,
                    "note: %s has a looser goal tolerance than 1.5 cm / 10 deg; eval uses 1.5 cm / "
@@ -98,14 +74,9 @@ class EvalCommand : public Command {
       if (static_cast<int>(i % static_cast<size_t>(shard_k)) == shard_i) mine.push_back(all[i]);
     int failed = 0;
     if (!no_run_) {
-      WorkerOptions w;
+      WorkerOptions w = worker_;
       w.executable = fs::read_symlink("/proc/self/exe").string();
-      w.model_path = model_;
       w.solver = common.solver;
-      w.budget_s = budget_;
-      w.max_actions = max_actions_;
-      w.time_limit_s = time_limit_;
-      w.jobs = jobs_;
       w.quiet = common.quiet;
       failed = run_workers(mine, w);
     }
@@ -119,8 +90,7 @@ class EvalCommand : public Command {
                   runs_dir_.c_str());
     if (!markdown_.empty()) write_text_file(markdown_, md);
     if (!png_.empty()) {
-      fs::create_directories(png_, ec);
-      if (ec) throw InputError(png_, 0, 0, "--png", "cannot create directory: " + ec.message());
+      ensure_output_directory(png_, "--png");
       const std::string why = write_eval_plots(summary, methods, png_);
       if (!why.empty()) std::fprintf(stderr, "plots: %s\n", why.c_str());
     }
@@ -138,9 +108,8 @@ class EvalCommand : public Command {
   }
 
  private:
-  std::string dir_, methods_, runs_dir_, markdown_, png_, shard_, model_;
-  int jobs_ = 2, max_actions_ = 0;
-  double budget_ = 0, time_limit_ = 900;
+  std::string dir_, methods_, runs_dir_, markdown_, png_, shard_;
+  WorkerOptions worker_;
   bool no_run_ = false;
 };
 

@@ -42,8 +42,9 @@ class EvalModelCommand : public Command {
                    "saw")
         ->required();
     app.add_option("--model", model_, "Model file (default: the shipped model)");
-    app.add_option("--png", png_dir_,
-                   "Write reliability.png, tpr_tnr.png, precision_recall.png, breakdown.png here");
+    add_output_directory(
+        app, "--png", png_dir_,
+        "Write reliability.png, tpr_tnr.png, precision_recall.png, breakdown.png here");
     app.add_option("--threads", threads_, "Torch threads")->check(CLI::Range(1, 64));
   }
 
@@ -141,9 +142,7 @@ class EvalModelCommand : public Command {
   }
 
   void plots(const Evaluation& e) const {
-    std::error_code ec;
-    std::filesystem::create_directories(png_dir_, ec);
-    if (ec) throw InputError(png_dir_, 0, 0, "--png", "cannot create directory: " + ec.message());
+    ensure_output_directory(png_dir_, "--png");
     const std::string square =
         "set size square\nset xrange [0:1]\nset yrange [0:1]\nset key bottom right";
     PlotSpec rel{"reliability diagram (ECE " + std::to_string(e.ece).substr(0, 6) + ")",

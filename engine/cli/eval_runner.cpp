@@ -19,11 +19,9 @@ namespace {
 pid_t spawn(const EvalRun& run, const WorkerOptions& o) {
   std::vector<std::string> args = {o.executable, "solve",  run.task_path,   "--method",
                                    run.method,   "--json", run.record_path, "--cap-tolerance"};
-  if (!o.model_path.empty()) args.insert(args.end(), {"--model", o.model_path});
+  const std::vector<std::string> run_args = solve_arguments(o.run);
+  args.insert(args.end(), run_args.begin(), run_args.end());
   if (!o.solver.empty()) args.insert(args.end(), {"--solver", o.solver});
-  if (o.budget_s > 0) args.insert(args.end(), {"--budget", std::to_string(o.budget_s)});
-  if (o.max_actions > 0) args.insert(args.end(), {"--max-actions", std::to_string(o.max_actions)});
-  args.insert(args.end(), {"--time-limit", std::to_string(o.time_limit_s)});
   const pid_t pid = fork();
   if (pid != 0) return pid;
   const int fd = open(run.log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);

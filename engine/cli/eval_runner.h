@@ -3,8 +3,10 @@
 // (its JSON is the record, so a run that crashes is contained and a rerun resumes: records
 // already on disk are kept), and the aggregation into the reference's planning table.
 #include <nlohmann/json.hpp>
+
 #include <string>
 #include <vector>
+#include "engine/cli/solve_options.h"
 
 namespace shelfplan::cli {
 
@@ -17,11 +19,8 @@ struct EvalRun {
 
 struct WorkerOptions {
   std::string executable;  // this shelfplan binary
-  std::string model_path;  // --model
+  SolveRunOptions run;     // passed on to every worker
   std::string solver;      // --solver
-  double budget_s = 0;     // --budget (0: the task's)
-  int max_actions = 0;     // --max-actions (0: the task's)
-  double time_limit_s = 900;
   int jobs = 2;
   bool quiet = false;
 };

@@ -67,7 +67,8 @@ ChildProgress progress_of(const ShardResult& r) {
 class GenDataCommand : public Command {
  public:
   void configure(CLI::App& app) override {
-    app.add_option("--out", out_, "Output directory (created; shards already there are kept)")
+    add_output_directory(app, "--out", out_,
+                         "Output directory (created; shards already there are kept)")
         ->required();
     app.add_option("--scenes", o_.scenes, "Scenes over all shards")
         ->required()
@@ -96,7 +97,7 @@ class GenDataCommand : public Command {
     app.add_option("--objects", o_.sampler.objects, "Catalogue objects to sample (default: all)")
         ->delimiter(',')
         ->check(CLI::IsMember(catalogue_names()));
-    app.add_option("--progress-file", progress_file_, "(internal) progress of a child shard")
+    add_output_file(app, "--progress-file", progress_file_, "(internal) progress of a child shard")
         ->group("");
   }
 
@@ -104,12 +105,9 @@ class GenDataCommand : public Command {
     progress_ = Progress(common.quiet);
     o_.seed = common.seed;
     if (!common.solver.empty()) o_.hfvc_solver = common.solver;
-    std::error_code ec;
-    fs::create_directories(out_, ec);
-    if (ec || !fs::is_directory(out_))
-      throw InputError(out_, 0, 0, "--out", "cannot create directory: " + ec.message());
     uint32_t first = 0, last = 0;
-    parse_shards(&first, &last);
+    parse_shards(&first, &last);  // a bad --shard is exit 2 before the directory is made
+    ensure_output_directory(out_, "--out");
     const auto w0 = std::chrono::steady_clock::now();
 
     std::vector<uint32_t> todo;

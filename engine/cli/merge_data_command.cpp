@@ -18,6 +18,8 @@ class MergeDataCommand : public Command {
   }
 
   int run(const CommonOptions& common) override {
+    const std::string path = (std::filesystem::path(dir_) / "index.json").string();
+    check_output_file(path, "dir");  // DIR/index.json can be written, before any shard is read
     Progress(common.quiet).line("checking the shards in " + dir_);
     const MergeReport r = check_shards(dir_);
     if (!r.ok) {
@@ -27,7 +29,6 @@ class MergeDataCommand : public Command {
       return kExitBadInput;
     }
     const nlohmann::json index = merge_index_json(r);
-    const std::string path = (std::filesystem::path(dir_) / "index.json").string();
     write_json_file(path, index);
     if (!common.json_path.empty()) write_json_file(common.json_path, index);
     std::printf("merge-data   %s: %u shards, all present and readable, seed %llu\n", dir_.c_str(),

@@ -25,8 +25,8 @@ class ParamsCommand : public Command {
     app.add_option("task", path_, "Task problem file (its start scene is perceived)")->required();
     app.add_option("--skill", skill_, "hfvc, pick-place or all")
         ->check(CLI::IsMember({"hfvc", "pick-place", "all"}));
-    app.add_option("--png", png_,
-                   "Directory for hfvc_contacts.png, hfvc_subgoals.png, pick_place.png");
+    add_output_directory(app, "--png", png_,
+                         "Directory for hfvc_contacts.png, hfvc_subgoals.png, pick_place.png");
     app.add_option("--noise", noise_, "Depth noise sigma in metres (default: the task's)")
         ->check(CLI::NonNegativeNumber);
     app.add_option("--repeat", repeat_, "Generate this many times and report the median time")
@@ -35,11 +35,6 @@ class ParamsCommand : public Command {
 
   int run(const CommonOptions& common) override {
     Progress progress(common.quiet);
-    if (!png_.empty()) {
-      std::error_code ec;
-      std::filesystem::create_directories(png_, ec);
-      if (ec) throw InputError(png_, 0, 0, "--png", "cannot create directory: " + ec.message());
-    }
     const TaskProblem task = load_task_problem(path_);
     const double sigma = noise_ >= 0 ? noise_ : task.perception_noise;
     DepthNoise noise;
@@ -65,6 +60,7 @@ class ParamsCommand : public Command {
     ctx.object_pose = perceived.pose;
     ctx.shelf = task.shelf;
     ctx.robot_base = robot_base_pose(task.robot);
+    ctx.object_mass = task.object.mass;
     ParameterOptions options;
     options.skills = skill_ == "hfvc"         ? SkillSelection::kHfvc
                      : skill_ == "pick-place" ? SkillSelection::kPickPlace
@@ -81,6 +77,7 @@ class ParamsCommand : public Command {
     std::sort(cpu.begin(), cpu.end());
     print(set, wall[wall.size() / 2], cpu[cpu.size() / 2]);
     if (!png_.empty()) {
+      ensure_output_directory(png_, "--png");
       const ParameterImages images = write_parameter_images(ctx, set, png_);
       if (!images.status.ok) throw InputError(png_, 0, 0, "--png", images.status.message);
       for (const std::string& f : images.files) std::printf("image       %s\n", f.c_str());

@@ -50,12 +50,21 @@ std::string plot_kind(const ReachMap& map, ReachKind kind, const std::string& di
     << "plot '" << data.string() << "' using 1:2:3 with image notitle\n";
   g.close();
   const std::string cmd = "gnuplot '" + script.string() + "' 2>&1";
-  if (std::system(cmd.c_str()) != 0) return "gnuplot failed on " + script.string();
   std::error_code ec;
+  // The image appears under its own name only when complete; nothing else is left behind.
+  const auto cleanup = [&] {
+    fs::remove(data, ec);
+    fs::remove(script, ec);
+    fs::remove(png.string() + ".tmp", ec);
+  };
+  if (std::system(cmd.c_str()) != 0) {
+    cleanup();
+    return "gnuplot failed on " + script.string();
+  }
   fs::rename(png.string() + ".tmp", png, ec);
-  if (ec) return "cannot write " + png.string() + ": " + ec.message();
-  fs::remove(data, ec);
-  fs::remove(script, ec);
+  const std::string why = ec ? "cannot write " + png.string() + ": " + ec.message() : "";
+  cleanup();
+  if (!why.empty()) return why;
   return "";
 }
 
@@ -64,7 +73,7 @@ class ReachCommand : public Command {
   void configure(CLI::App& app) override {
     app.add_option("task", path_, "Task problem file (shelf, object and its start orientation)")
         ->required();
-    app.add_option("--png", png_, "Directory for the heat maps (reach_front.png, ...)");
+    add_output_directory(app, "--png", png_, "Directory for the heat maps (reach_front.png, ...)");
     app.add_option("--resolution", resolution_, "Cell size on the floor (m)")
         ->check(CLI::Range(0.005, 0.5));
     app.add_option("--base", base_, "Robot base position x,y,z in the shelf frame (m)")
@@ -74,11 +83,6 @@ class ReachCommand : public Command {
   }
 
   int run(const CommonOptions& common) override {
-    if (!png_.empty()) {
-      std::error_code ec;
-      std::filesystem::create_directories(png_, ec);
-      if (ec) throw InputError(png_, 0, 0, "--png", "cannot create directory: " + ec.message());
-    }
     TaskProblem task = load_task_problem(path_);
     if (base_.size() == 3) task.robot.base_position = {base_[0], base_[1], base_[2]};
     if (base_yaw_deg_) task.robot.base_yaw = *base_yaw_deg_ * M_PI / 180;
@@ -110,6 +114,7 @@ class ReachCommand : public Command {
     std::printf("time           %.1f s CPU (%.1f ms per cell)\n", map.seconds,
                 map.fitting ? 1e3 * map.seconds / map.fitting : 0.0);
     if (!png_.empty()) {
+      ensure_output_directory(png_, "--png");
       for (int k = 0; k < kNumReachKinds; ++k) {
         const std::string err = plot_kind(map, static_cast<ReachKind>(k), png_, task.name);
         if (!err.empty()) throw InputError(png_, 0, 0, "--png", err);

@@ -7,6 +7,7 @@
 
 #include "engine/cli/command.h"
 #include "engine/cli/output.h"
+#include "engine/cli/solve_options.h"
 #include "engine/cli/solve_report.h"
 #include "engine/planner/method.h"
 #include "engine/planner/replanning_loop.h"
@@ -25,30 +26,19 @@ class SolveCommand : public Command {
                    "Planning method: " + join(method_names()) +
                        " (default: ours, or no-pc when no precondition model can be loaded)")
         ->check(CLI::IsMember(method_names()));
-    app.add_option("--model", model_,
-                   "Learned precondition model file (methods ours, only-pick-place, no-replan, "
-                   "dyn); default: the shipped model");
-    app.add_option("--png", png_, "Directory for PNG panels of the plan (start, actions, end)");
-    app.add_option("--max-actions", max_actions_, "Executed actions before giving up")
-        ->check(CLI::Range(1, 100));
-    app.add_option("--time-limit", time_limit_, "Wall-clock limit of the whole loop (s)")
-        ->check(CLI::Range(1.0, 1e6));
-    app.add_option("--budget", budget_, "Planning budget per call (s; default: the task's)")
-        ->check(CLI::Range(0.01, 1e4));
+    add_model_options(app, &run_);
+    add_output_directory(app, "--png", png_,
+                         "Directory for PNG panels of the plan (start, actions, end)");
+    add_run_limit_options(app, &run_);
     app.add_flag("--cap-tolerance", cap_tolerance_,
                  "Use at most the reference's goal tolerance, 1.5 cm / 10 deg (eval sets it: a "
                  "task may tighten it, not loosen it)");
   }
 
   int run(const CommonOptions& common) override {
-    if (!png_.empty()) {
-      std::error_code ec;
-      std::filesystem::create_directories(png_, ec);
-      if (ec) throw InputError(png_, 0, 0, "--png", "cannot create directory: " + ec.message());
-    }
     Progress progress(common.quiet);
     TaskProblem task = load_task_problem(path_);
-    if (budget_ > 0) task.planner.budget_s = budget_;
+    if (run_.budget_s > 0) task.planner.budget_s = run_.budget_s;
     if (cap_tolerance_) {
       PlannerSettings& p = task.planner;
       p.goal_position_tolerance = std::min(p.goal_position_tolerance, 0.015);
@@ -56,9 +46,10 @@ class SolveCommand : public Command {
     }
     SolveOptions options;
     options.method = method_;
-    options.model_path = model_;
-    options.max_actions = max_actions_ > 0 ? max_actions_ : task.planner.max_replans;
-    options.time_limit_s = time_limit_;
+    options.model_path = run_.model;
+    options.dyn_model_path = run_.dyn_model;
+    options.max_actions = run_.max_actions > 0 ? run_.max_actions : task.planner.max_replans;
+    options.time_limit_s = run_.time_limit_s;
     options.seed = common.seed_given ? common.seed : task.seed;
     options.record_logs = !png_.empty();
     // HFVC synthesis backend: --solver, else the task's `solver`.
@@ -68,21 +59,27 @@ class SolveCommand : public Command {
     if (method_.empty()) {
       // Without a trained model `ours` cannot run: say so and fall back to No-PC.
       options.method = "ours";
-      SolveOptions probe = options;
-      probe.max_actions = 0;
-      const SolveResult p = solve_task(task, *generator, probe);
-      options.method = p.status == SolveStatus::kSetupError ? "no-pc" : "ours";
-      if (p.status == SolveStatus::kSetupError)
-        progress.line("note: method ours unavailable (" + p.message + "); using no-pc");
+      if (const MethodSetup probe = make_method_setup(task, options); !probe.ok()) {
+        options.method = "no-pc";
+        progress.line("note: method ours unavailable (" + probe.error + "); using no-pc");
+      }
     }
     method_ = options.method;
+    // A method that cannot be built (a missing model) is exit 2 before anything is printed,
+    // naming the model file and the option that sets it.
+    auto setup_error = [&](const std::string& why) {
+      const Method* m = find_method(method_);
+      const std::string file = m ? method_model_file(*m, options) : "";
+      const char* option = m && m->transition == "dyn" ? "--dyn-model" : "--model";
+      return InputError(file.empty() ? path_ : file, 0, 0, file.empty() ? "--method" : option, why);
+    };
+    if (const MethodSetup s = make_method_setup(task, options); !s.ok()) throw setup_error(s.error);
     print_task_header(task, method_);
     const SolveResult r = solve_task(task, *generator, options, report);
-    if (r.status == SolveStatus::kSetupError)
-      throw InputError(model_.empty() ? path_ : model_, 0, 0,
-                       model_.empty() ? "--method" : "--model", r.message);
+    if (r.status == SolveStatus::kSetupError) throw setup_error(r.message);
     print_solve_summary(task, r);
     if (!png_.empty()) {
+      ensure_output_directory(png_, "--png");
       const std::string why = write_plan_pngs(task, r, png_);
       if (!why.empty()) throw InputError(png_, 0, 0, "--png", why);
       std::printf("png       %s/plan.png\n", png_.c_str());
@@ -98,9 +95,8 @@ class SolveCommand : public Command {
     return s;
   }
 
-  std::string path_, method_, model_, png_;
-  int max_actions_ = 0;
-  double time_limit_ = 900, budget_ = 0;
+  std::string path_, method_, png_;
+  SolveRunOptions run_;
   bool cap_tolerance_ = false;
 };
 

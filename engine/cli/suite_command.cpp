@@ -16,7 +16,8 @@ class SuiteCommand : public Command {
  public:
   void configure(CLI::App& app) override {
     app.add_option("--count", count_, "Number of tasks")->check(CLI::Range(1, 100000))->required();
-    app.add_option("--out", out_, "Output directory (created; task_NNN.yaml)")->required();
+    add_output_directory(app, "--out", out_, "Output directory (created; task_NNN.yaml)")
+        ->required();
     app.add_option("--near-wall", options_.near_wall_probability,
                    "Probability that start / goal is near a wall")
         ->check(CLI::Range(0.0, 1.0));
@@ -31,9 +32,7 @@ class SuiteCommand : public Command {
   int run(const CommonOptions& common) override {
     const uint64_t seed = common.seed_given ? common.seed : 0;
     const std::vector<SuiteTask> tasks = generate_suite(seed, count_, options_);
-    std::error_code ec;
-    std::filesystem::create_directories(out_, ec);
-    if (ec) throw InputError(out_, 0, 0, "--out", "cannot create directory: " + ec.message());
+    ensure_output_directory(out_, "--out");
     std::map<std::string, int> counts;
     for (const SuiteTask& t : tasks) {
       write_text_file(out_ + "/" + t.file_name, t.yaml);

@@ -28,7 +28,7 @@ class TrainCommand : public Command {
  public:
   void configure(CLI::App& app) override {
     app.add_option("--data", dirs_, "Directories of gen-data shards (shard-*-of-*.h5)")->required();
-    app.add_option("--out", out_, "Model file to write (.spm)")->required();
+    add_output_file(app, "--out", out_, "Model file to write (.spm)")->required();
     app.add_option("--variant", variant_, "full | no-params | dyn")
         ->check(CLI::IsMember({"full", "no-params", "dyn"}));
     app.add_option("--epochs", options_.epochs, "Training epochs")->check(CLI::Range(1, 1000));
@@ -42,8 +42,8 @@ class TrainCommand : public Command {
     app.add_option("--held-out", held_out_,
                    "Fraction of examples held out for validation (extreme object scales)")
         ->check(CLI::Range(0.01, 0.5));
-    app.add_option("--loss-png", loss_png_,
-                   "Loss curve PNG (default: MODEL without .spm + _loss.png)");
+    add_output_file(app, "--loss-png", loss_png_,
+                    "Loss curve PNG (default: MODEL without .spm + _loss.png)");
     app.add_option("--max-examples", max_examples_,
                    "Use at most this many training examples (0 = all; for quick runs)");
     add_size_options(app, &options_.sizes);
@@ -58,6 +58,7 @@ class TrainCommand : public Command {
       std::string base = out_;
       if (base.size() > 4 && base.substr(base.size() - 4) == ".spm") base.resize(base.size() - 4);
       loss_png_ = base + "_loss.png";
+      check_output_file(loss_png_, "--loss-png");  // the default is known only now
     }
     if (const std::string bad = options_.sizes.validate(); !bad.empty())
       throw InputError("", 0, 0, "--sizes", bad);

@@ -37,6 +37,10 @@ struct GenDataOptions {
 // Everything that determines the data, as one JSON object (shard index excluded): stored in
 // every shard so merge-data can refuse shards of different runs.
 std::string generator_json(const GenDataOptions& options);
+// What a seed produces also depends on the code: bump this whenever parameter generation, the
+// skills or the labels change, so that merge-data refuses to mix shards of two behaviours
+// (resuming a run with a newer build). 2: HFVC parameters pass the skill's start synthesis.
+inline constexpr int kGenDataBehaviour = 2;
 
 struct ShardRange {
   uint32_t index = 0, count = 1;

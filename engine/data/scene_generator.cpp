@@ -148,6 +148,7 @@ void generate_scene(const GenDataOptions& o, uint64_t scene_index, uint32_t row,
   context.object_pose = perceived.pose;
   context.shelf = scene.shelf;
   context.robot_base = spec.robot_base;
+  context.object_mass = scene.object.mass;
   t0 = now_s();
   const ParameterSet set = generate_parameters(context);
   t.parameters_s = now_s() - t0;

@@ -17,7 +17,11 @@ struct SceneSamplerOptions {
   double scale_lo = 0.6, scale_hi = 1.3;
   double near_wall_probability = 0.7;
   double axis_aligned_probability = 0.7;
-  double wall_gap_lo = 0.002, wall_gap_hi = 0.010;  // m, object to the wall when near one
+  // m, object to the wall when near one: touching it within placement and perception error.
+  // At 2-10 mm no wall was ever an HFVC contact (ContactOptions::contact_tolerance is 2 mm), so
+  // no slide along a wall could be synthesised with the wall as support (0 of 2,637 in the
+  // first training shards).
+  double wall_gap_lo = 0.0005, wall_gap_hi = 0.0015;
   double middle_clearance = 0.05;    // m, a middle placement keeps this from every wall
   double near_wall_distance = 0.02;  // m: SampledScene::near_wall when a wall is this close
   double shelf_friction = 0.5;

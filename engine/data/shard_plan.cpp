@@ -10,6 +10,7 @@ namespace shelfplan {
 std::string generator_json(const GenDataOptions& o) {
   const SceneSamplerOptions& s = o.sampler;
   const nlohmann::json j = {{"generator", "shelfplan gen-data"},
+                            {"behaviour", kGenDataBehaviour},
                             {"scenes", o.scenes},
                             {"seed", o.seed},
                             {"per_scene", o.per_scene},

@@ -2,8 +2,8 @@
 // parameters are scored in one batched forward pass per state; pick-and-place parameters are
 // not modelled (the reference learns HFVC preconditions only; their grasps and placements are
 // already filtered by collision checks and IK in engine/skills) and get `pick_place_p`.
+#include "engine/planner/model_input.h"
 #include "engine/planner/scorer.h"
-#include "optim/precondition/precondition_model.h"
 
 namespace shelfplan {
 namespace {
@@ -18,23 +18,10 @@ class LearnedScorer : public Scorer {
   ScoreResult score(const PlanningState& state, const std::vector<Action>& actions) override {
     ScoreResult r;
     r.p.assign(actions.size(), kPickPlaceP);
-    precondition::StateCloud cloud;
-    for (const Eigen::Vector3d& p : state.object_points)
-      cloud.object_points.push_back(p.cast<float>());
-    for (const Eigen::Vector3d& p : state.environment_points)
-      cloud.environment_points.push_back(p.cast<float>());
-    cloud.environment_segments = state.environment_labels;
-    cloud.object_pose = state.pose;
-    std::vector<precondition::HfvcParameter> params;
     std::vector<size_t> index;
-    for (size_t i = 0; i < actions.size(); ++i) {
-      if (actions[i].kind != SkillKind::kHfvc) continue;
-      params.push_back(
-          {actions[i].hfvc.subgoal, actions[i].hfvc.contact_point, actions[i].hfvc.contact_normal});
-      index.push_back(i);
-    }
+    const std::vector<precondition::HfvcParameter> params = model_hfvc_parameters(actions, &index);
     if (params.empty()) return r;
-    const precondition::ScoreResult s = model_.score(cloud, params);
+    const precondition::ScoreResult s = model_.score(model_state_cloud(state), params);
     if (!s.ok()) {
       r.ok = false;
       r.message =

@@ -48,6 +48,7 @@ struct PlanResult {
   long generated = 0;  // actions produced by the successor function
   long scored = 0;     // actions given to the scorer
   long kept = 0;       // successors after pruning
+  int reused = 0;      // expansions at a pose already expanded: the successors were reused
   double best_p = 0;   // largest p among the root's successors
   double time_s = 0;
 };
@@ -58,6 +59,7 @@ struct PlanningProblem {
   const ActionGenerator* generator = nullptr;
   Scorer* scorer = nullptr;
   const TransitionModel* transition = nullptr;
+  SkillMask skills;  // the method's skills (only-pick-place: no HFVC)
 };
 
 class Planner {

@@ -6,6 +6,7 @@
 #include "engine/planner/goal_frame.h"
 #include "engine/planner/perceive_state.h"
 #include "engine/task_world.h"
+#include "optim/precondition/precondition_model.h"
 #include "sim/panda.h"
 #include "sim/world.h"
 
@@ -17,25 +18,6 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
-
-// Only the skills a method allows (e.g. only-pick-place).
-class SkillFilter : public ActionGenerator {
- public:
-  SkillFilter(const ActionGenerator& inner, const Method& method)
-      : inner_(inner), method_(method) {}
-  std::vector<Action> generate(const PlanningState& state, const Pose& goal) const override {
-    std::vector<Action> all = inner_.generate(state, goal), out;
-    for (Action& a : all)
-      if ((a.kind == SkillKind::kHfvc && method_.hfvc) ||
-          (a.kind == SkillKind::kPickPlace && method_.pick_place))
-        out.push_back(std::move(a));
-    return out;
-  }
-
- private:
-  const ActionGenerator& inner_;
-  const Method& method_;
-};
 
 std::string fmt(const char* format, double a, double b = 0, double c = 0) {
   char buf[200];
@@ -63,6 +45,60 @@ Outcome execute_action(World& world, const Action& action, const SkillOptions& o
   return execute_pick_place(world, action.pick_place, options, {}, log);
 }
 
+std::string method_model_file(const Method& method, const SolveOptions& options) {
+  if (method.transition == "dyn")
+    return options.dyn_model_path.empty() ? default_dyn_model_path() : options.dyn_model_path;
+  if (method.scorer == "learned")
+    return options.model_path.empty() ? precondition::default_model_path() : options.model_path;
+  return "";
+}
+
+MethodSetup make_method_setup(const TaskProblem& task, const SolveOptions& options) {
+  MethodSetup s;
+  s.method = find_method(options.method);
+  s.planner = make_planner(options.planner);
+  if (!s.method) {
+    s.error = "unknown method '" + options.method + "'";
+    return s;
+  }
+  if (!s.planner) {
+    s.error = "unknown planner '" + options.planner + "'";
+    return s;
+  }
+  ScorerConfig sc;
+  sc.model_path = method_model_file(*s.method, options);
+  sc.object = task.object;
+  sc.shelf = task.shelf;
+  sc.robot_base = robot_base_pose(task.robot);
+  sc.skill = options.skill;
+  sc.seed = options.seed;
+  // The transition model first: for dyn its message names the dyn model and its option.
+  std::string error;
+  if ((s.transition = make_transition_model(s.method->transition, {sc.model_path}, &error)))
+    s.scorer = make_scorer(s.method->scorer, sc, &error);
+  if (!s.transition || !s.scorer) {
+    s.error = error.empty() ? "cannot build method " + options.method : error;
+    return s;
+  }
+  s.planner_options.budget_s = task.planner.budget_s;
+  s.planner_options.max_expansions = task.planner.max_expansions;
+  s.planner_options.max_depth = task.planner.max_depth;
+  s.planner_options.softmax_temperature = options.softmax_temperature;
+  return s;
+}
+
+PlanningProblem planning_problem(const MethodSetup& setup, const TaskProblem& task,
+                                 const PlanningState& seen, const ActionGenerator& generator) {
+  const Pose goal = goal_in_perceived_frame(task.object.primitive, task.goal, seen.primitive);
+  return {seen,
+          GoalTest{seen.primitive, goal, task.planner.goal_position_tolerance,
+                   task.planner.goal_rotation_tolerance},
+          &generator,
+          setup.scorer.get(),
+          setup.transition.get(),
+          {setup.method->hfvc, setup.method->pick_place}};
+}
+
 SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator,
                        const SolveOptions& options, const SolveProgress& progress) {
   const Clock::time_point t0 = Clock::now();
@@ -70,37 +106,14 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
     if (progress) progress(s);
   };
   SolveResult result;
-  const Method* method = find_method(options.method);
-  std::unique_ptr<Planner> planner = make_planner(options.planner);
-  std::string error;
-  ScorerConfig sc;
-  sc.model_path = options.model_path;
-  sc.object = task.object;
-  sc.shelf = task.shelf;
-  sc.robot_base = robot_base_pose(task.robot);
-  sc.skill = options.skill;
-  sc.seed = options.seed;
-  std::unique_ptr<Scorer> scorer;
-  std::unique_ptr<TransitionModel> transition;
-  if (!method)
-    error = "unknown method '" + options.method + "'";
-  else if (!planner)
-    error = "unknown planner '" + options.planner + "'";
-  else if (!(scorer = make_scorer(method->scorer, sc, &error))) {
-  } else {
-    transition = make_transition_model(method->transition, {options.model_path}, &error);
-  }
-  if (!error.empty() || !transition) {
+  MethodSetup setup = make_method_setup(task, options);
+  if (!setup.ok()) {
     result.status = SolveStatus::kSetupError;
-    result.message = error;
+    result.message = setup.error;
     return result;
   }
-  const SkillFilter filtered(generator, *method);
-  PlannerOptions po;
-  po.budget_s = task.planner.budget_s;
-  po.max_expansions = task.planner.max_expansions;
-  po.max_depth = task.planner.max_depth;
-  po.softmax_temperature = options.softmax_temperature;
+  const Method* method = setup.method;
+  PlannerOptions po = setup.planner_options;
   GoalTest truth_goal{task.object.primitive, task.goal, task.planner.goal_position_tolerance,
                       task.planner.goal_rotation_tolerance};
 
@@ -120,25 +133,20 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
       break;
     }
     say("round " + std::to_string(round) + ": perceive");
-    const PerceivedState seen = perceive_state(task, true_pose, options.seed + 7919 * round);
+    const PerceivedState seen =
+        perceive_state(task, true_pose, perception_seed(options.seed, round));
     if (!seen.ok) {
       result.message = seen.message;
       break;
     }
     say("  perceive  " + seen.message);
-    const Pose goal =
-        goal_in_perceived_frame(task.object.primitive, task.goal, seen.state.primitive);
-    PlanningProblem problem{
-        seen.state,
-        GoalTest{seen.state.primitive, goal, task.planner.goal_position_tolerance,
-                 task.planner.goal_rotation_tolerance},
-        &filtered, scorer.get(), transition.get()};
+    const PlanningProblem problem = planning_problem(setup, task, seen.state, generator);
     if (problem.goal.reached(seen.state.pose)) {
       result.message = "the perceived object passes the goal test";
       break;
     }
-    po.seed = options.seed + 104729 * round;
-    const PlanResult plan = planner->plan(problem, po);
+    po.seed = planning_seed(options.seed, round);
+    const PlanResult plan = setup.planner->plan(problem, po);
     result.plan_time_s += plan.time_s;
     PlanRecord pr{round,
                   plan.status,

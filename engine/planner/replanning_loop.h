@@ -3,6 +3,7 @@
 // execute the plan's first action in the Bullet simulator, perceive again, replan, until the
 // perceived object passes the goal test or a limit on actions or time is hit. Success is judged
 // on the simulator's ground-truth pose with the same symmetry-aware goal test.
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -19,9 +20,10 @@ namespace shelfplan {
 struct SolveOptions {
   std::string method = "ours";
   std::string planner = "rta-star";
-  std::string model_path;     // learned scorer / dyn transition model
-  int max_actions = 10;       // executed actions before giving up
-  double time_limit_s = 900;  // wall clock for the whole loop (checked between actions)
+  std::string model_path;      // learned scorer (empty: the shipped model)
+  std::string dyn_model_path;  // method dyn, scorer and transition (empty: models/hfvc_dyn.spm)
+  int max_actions = 10;        // executed actions before giving up
+  double time_limit_s = 900;   // wall clock for the whole loop (checked between actions)
   double softmax_temperature = 0.1;
   uint64_t seed = 0;
   bool record_logs = false;  // keep each execution's log (for --png)
@@ -66,6 +68,32 @@ struct SolveResult {
 };
 
 using SolveProgress = std::function<void(const std::string&)>;
+
+// The model file `method` loads with these options ("" when it needs none): dyn reads its
+// preconditions and reached poses from one dyn-variant model (the reference's Dyn).
+std::string method_model_file(const Method& method, const SolveOptions& options);
+
+// What a method plans with, built once per task and used for every planning call (solve_task,
+// `shelfplan bench-planner`).
+struct MethodSetup {
+  const Method* method = nullptr;
+  std::unique_ptr<Planner> planner;
+  std::unique_ptr<Scorer> scorer;
+  std::unique_ptr<TransitionModel> transition;
+  PlannerOptions planner_options;  // the task's budget and limits; seed set per call
+  std::string error;               // why it could not be built (unknown name, missing model)
+  bool ok() const { return error.empty(); }
+};
+MethodSetup make_method_setup(const TaskProblem& task, const SolveOptions& options);
+
+// The seeds of round `round` of solve_task (perception noise, the planner's softmax pruning).
+inline uint64_t perception_seed(uint64_t seed, int round) { return seed + 7919 * round; }
+inline uint64_t planning_seed(uint64_t seed, int round) { return seed + 104729 * round; }
+
+// The planning problem at a perceived state: the task's goal in the perceived primitive's axes,
+// the method's scorer, transition model and skills.
+PlanningProblem planning_problem(const MethodSetup& setup, const TaskProblem& task,
+                                 const PlanningState& seen, const ActionGenerator& generator);
 
 // Never throws for planner, skill or perception failures (they end the loop with a message);
 // a setup problem (unknown method, scorer that cannot be built) is status kSetupError.

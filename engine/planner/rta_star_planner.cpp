@@ -8,7 +8,9 @@
 // returned (status budget_exhausted): the generated node with the smallest f: real-time search
 // commits to its first action anyway.
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <map>
 #include <queue>
 #include <random>
 
@@ -41,6 +43,7 @@ class RtaStarPlanner : public Planner {
     std::mt19937_64 rng(options.seed);
     PlanResult result;
     nodes_.clear();
+    successors_.clear();  // per planning call: the start's primitive and goal change
     nodes_.push_back({-1, 0, problem.start, {}, 0, problem.goal.distance(problem.start.pose)});
     auto finish = [&](PlanStatus status, std::string message, int node) {
       result.status = status;
@@ -94,7 +97,20 @@ class RtaStarPlanner : public Planner {
   std::vector<int> expand(const PlanningProblem& problem, const PlannerOptions& options, int id,
                           std::mt19937_64& rng, PlanResult* result, std::string* error) {
     const PlanningState state = nodes_[id].state;  // copy: nodes_ grows below
-    std::vector<Action> actions = problem.generator->generate(state, problem.goal.goal);
+    // Different paths reach the same pose (pick-and-place placements sit on a fixed floor grid,
+    // translations commute), and generating the successors costs most of a planning call: the
+    // generator's answer depends only on the pose within one call, so it is kept per pose.
+    const std::array<double, 12> key = pose_key(state.pose);
+    auto cached = successors_.find(key);
+    if (cached == successors_.end()) {
+      std::vector<Action> generated =
+          problem.generator->generate(state, problem.goal.goal, problem.skills);
+      std::erase_if(generated, [&](const Action& a) { return !problem.skills.allows(a.kind); });
+      cached = successors_.emplace(key, std::move(generated)).first;
+    } else {
+      ++result->reused;
+    }
+    std::vector<Action> actions = cached->second;
     result->generated += static_cast<long>(actions.size());
     if (actions.empty()) return {};
     std::vector<Action> kept;
@@ -116,7 +132,15 @@ class RtaStarPlanner : public Planner {
       }
     }
     result->kept += static_cast<long>(kept.size());
-    const std::vector<Pose> poses = problem.transition->predict(state, kept);
+    const TransitionResult t = problem.transition->predict(state, kept);
+    if (!t.ok || t.poses.size() != kept.size()) {
+      *error = t.ok ? "transition model " + problem.transition->name() + " returned " +
+                          std::to_string(t.poses.size()) + " poses for " +
+                          std::to_string(kept.size()) + " actions"
+                    : t.message;
+      return {};
+    }
+    const std::vector<Pose>& poses = t.poses;
     std::vector<int> children;
     for (size_t i = 0; i < kept.size(); ++i) {
       Node child;
@@ -166,7 +190,16 @@ class RtaStarPlanner : public Planner {
     return steps;
   }
 
+  // Exact bits of the pose (rotation and translation): only an identical pose reuses.
+  static std::array<double, 12> pose_key(const Pose& pose) {
+    std::array<double, 12> k{};
+    const Eigen::Matrix<double, 3, 4> m = pose.matrix().topRows<3>();
+    for (int i = 0; i < 12; ++i) k[static_cast<size_t>(i)] = m.data()[i];
+    return k;
+  }
+
   std::vector<Node> nodes_;
+  std::map<std::array<double, 12>, std::vector<Action>> successors_;
 };
 
 }  // namespace

@@ -22,20 +22,27 @@ struct GoalStepLimits {
 class SkillActionGenerator : public ActionGenerator {
  public:
   explicit SkillActionGenerator(const TaskProblem& task)
-      : shelf_(task.shelf), robot_base_(robot_base_pose(task.robot)) {}
+      : shelf_(task.shelf), robot_base_(robot_base_pose(task.robot)), mass_(task.object.mass) {}
 
-  std::vector<Action> generate(const PlanningState& state, const Pose& goal) const override {
+  std::vector<Action> generate(const PlanningState& state, const Pose& goal,
+                               const SkillMask& skills) const override {
     SkillContext ctx;
     ctx.primitive = state.primitive;
     ctx.object_pose = state.pose;
     ctx.shelf = shelf_;
     ctx.robot_base = robot_base_;
+    ctx.object_mass = mass_;
+    if (!skills.hfvc && !skills.pick_place) return {};
+    // Only the method's skills are generated (only-pick-place spends nothing on HFVC).
     ParameterOptions o = options_;
+    o.skills = !skills.hfvc         ? SkillSelection::kPickPlace
+               : !skills.pick_place ? SkillSelection::kHfvc
+                                    : SkillSelection::kAll;
     o.pick_place.extra_placements = {goal};
     ParameterSet set = generate_parameters(ctx, o);
     if (set.status != ParameterStatus::kOk) return {};
     std::vector<Action> out = std::move(set.parameters);
-    add_goal_hfvc(ctx, goal, static_cast<int>(set.subgoals.size()), &out);
+    if (skills.hfvc) add_goal_hfvc(ctx, goal, static_cast<int>(set.subgoals.size()), &out);
     return out;
   }
 
@@ -64,12 +71,16 @@ class SkillActionGenerator : public ActionGenerator {
       std::snprintf(buf, sizeof buf, "hfvc goal c%d", a.contact_index);
       g.label = buf;
       g.hfvc.label = buf;
+      if (options_.hfvc.check_synthesis &&
+          !check_hfvc_synthesis(ctx, g.hfvc, options_.hfvc.skill).ok())
+        continue;
       out->push_back(std::move(g));
     }
   }
 
   Shelf shelf_;
   Pose robot_base_;
+  double mass_ = 0;  // kg, the task's object (the HFVC synthesis check)
   ParameterOptions options_;
   GoalStepLimits limits_;
 };

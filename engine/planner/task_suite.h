@@ -15,7 +15,9 @@ struct SuiteOptions {
   double axis_aligned_probability = 0.7;
   double same_stable_pose_probability = 0.5;
   double scale_lo = 0.6, scale_hi = 1.3;  // per-axis scale (the reference's range)
-  double wall_gap = 0.002;                // m between the object and a wall it is near
+  // m between the object and a wall it is near: touching it (below the HFVC contact tolerance
+  // of 2 mm with margin for the perception error), as gen-data's scenes (scene_sampler.h).
+  double wall_gap = 0.001;
   double middle_margin = 0.06;            // m: a "middle" placement keeps this from every wall
   double min_start_goal_distance = 0.05;  // m + 0.5 rad (D): start and goal really differ
   // Shelf types with at least one wall ("floor" has none: nothing to be near).

@@ -6,6 +6,7 @@
 #include "engine/skills/reach_check.h"
 #include "engine/skills/skill_parameter.h"
 #include "geometry/contact_grid.h"
+#include "sim/hfvc_skill_problem.h"
 
 namespace shelfplan {
 
@@ -19,6 +20,9 @@ struct PrimitiveData {
 
 // The cached data for this primitive (per thread; recomputed when the primitive changes).
 const PrimitiveData& primitive_data(const Primitive& primitive, const GraspOptions& grasps);
+
+// The synthesis check's view of the scene (sim/hfvc_skill_problem.h) from the context.
+HfvcSkillScene synthesis_scene(const SkillContext& context);
 
 void add_hfvc_parameters(const SkillContext& context, const ParameterOptions& options,
                          const PrimitiveData& data, ReachChecker& reach, ParameterSet* set);

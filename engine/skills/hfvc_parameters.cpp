@@ -5,9 +5,25 @@
 #include "engine/skills/generators.h"
 #include "engine/skills/subgoals.h"
 #include "sim/hfvc_approach.h"
+#include "sim/hfvc_skill_problem.h"
 #include "sim/panda.h"
 
 namespace shelfplan {
+
+HfvcSkillScene synthesis_scene(const SkillContext& ctx) {
+  HfvcSkillScene s;
+  s.primitive = ctx.primitive;
+  s.mass = ctx.object_mass > 0 ? ctx.object_mass : kAssumedDensity * ctx.primitive.volume();
+  s.shelf = ctx.shelf;
+  s.env_friction = ctx.shelf.friction;
+  s.finger_friction = ctx.finger_friction;
+  return s;
+}
+
+HfvcCommand check_hfvc_synthesis(const SkillContext& ctx, const HfvcParameter& p,
+                                 const SkillOptions& skill) {
+  return hfvc_start_synthesis(synthesis_scene(ctx), p, skill, ctx.object_pose);
+}
 
 void add_hfvc_parameters(const SkillContext& ctx, const ParameterOptions& o,
                          const PrimitiveData& data, ReachChecker& reach, ParameterSet* set) {
@@ -78,6 +94,7 @@ void add_hfvc_parameters(const SkillContext& ctx, const ParameterOptions& o,
     if (ctx.robot) scene.model = ctx.robot;
     exact = std::make_unique<HfvcApproachPlanner>(scene, SkillOptions{});
   }
+  const HfvcSkillScene scene = synthesis_scene(ctx);
   for (const int s : kept) {
     SubgoalPose& sg = set->subgoals[static_cast<size_t>(s)];
     // The hand contact sticks: the hand moves rigidly with the object to the subgoal.
@@ -111,6 +128,10 @@ void add_hfvc_parameters(const SkillContext& ctx, const ParameterOptions& o,
       p.contact_world = c.point;
       p.normal_world = c.normal;
       p.q_start = c.q;
+      if (o.hfvc.check_synthesis && !hfvc_start_synthesis(scene, p.hfvc, o.hfvc.skill, T).ok()) {
+        ++set->filtered[FilterReason::kSynthesisInfeasible];
+        continue;
+      }
       if (exact && !exact->plan(p.hfvc).feasible) {
         ++set->filtered[FilterReason::kApproachInfeasible];
         continue;

@@ -61,6 +61,8 @@ const char* to_string(FilterReason r) {
       return "carried_hand_collides";
     case FilterReason::kApproachInfeasible:
       return "approach_infeasible";
+    case FilterReason::kSynthesisInfeasible:
+      return "synthesis_infeasible";
     case FilterReason::kGraspFromBelowOrBehind:
       return "grasp_from_below_or_behind";
     case FilterReason::kGraspCollides:
@@ -88,6 +90,7 @@ const char* unit_of(FilterReason r) {
       return "contact";
     case FilterReason::kCarriedHandCollides:
     case FilterReason::kApproachInfeasible:
+    case FilterReason::kSynthesisInfeasible:
       return "parameter";
     case FilterReason::kGraspFromBelowOrBehind:
     case FilterReason::kGraspCollides:

@@ -30,6 +30,7 @@
 #include "sim/ik.h"
 #include "sim/pick_place_skill.h"
 #include "sim/robot_model.h"
+#include "sim/skill_options.h"
 
 namespace shelfplan {
 
@@ -40,7 +41,14 @@ struct SkillContext {
   Shelf shelf;                          // the task's shelf
   Pose robot_base = Pose::Identity();   // world pose of the robot's root link
   const RobotModel* robot = nullptr;    // null: the default Panda (sim/panda.h)
+  // What the HFVC synthesis check needs besides geometry: known from the task (the catalogue
+  // object's mass, the shelf's friction) and the robot (its pads). A mass <= 0 is estimated from
+  // the perceived primitive's volume at kAssumedDensity.
+  double object_mass = 0;                                   // kg
+  double finger_friction = WorldOptions{}.finger_friction;  // the pads' coefficient
 };
+// kg/m^3: the YCB catalogue's objects span ~150 (foam brick) to ~1000 (soup can).
+inline constexpr double kAssumedDensity = 600;
 
 struct SkillParameter {
   SkillKind kind = SkillKind::kHfvc;
@@ -88,6 +96,8 @@ enum class FilterReason {
                                // would end inside the shelf (every free hand pose)
   kApproachInfeasible,         // parameter: the skill's own approach planner (sim/hfvc_approach.h)
                                // finds no approach (only with ReachOptions::exact_hfvc_approach)
+  kSynthesisInfeasible,        // parameter: the skill's HFVC synthesis fails at the perceived
+                               // start (sim/hfvc_skill_problem.h): no controller to execute
   kGraspFromBelowOrBehind,     // grasp: the hand would come from below or through the back
   kGraspCollides,              // grasp: the hand at the pre-grasp or grasp hits shelf/object
   kGraspUnreachable,           // grasp: no collision-free arm configuration at the grasp
@@ -95,7 +105,7 @@ enum class FilterReason {
   kPlacementOffFloor,          // placement: beyond a floor edge without a wall
   kPlacementNoGrasp,           // placement: no picked grasp is collision-free and reachable there
 };
-constexpr int kFilterReasonCount = 13;
+constexpr int kFilterReasonCount = 14;
 const char* to_string(FilterReason reason);  // "subgoal_intersects_shelf", ...
 const char* unit_of(FilterReason reason);    // "subgoal", "contact", "grasp", "placement"
 
@@ -137,6 +147,13 @@ struct HfvcGenerationOptions {
   // fitted into the shelf and combined with the kept contacts like the generated ones, labelled
   // "extra0", "extra1", ...
   std::vector<Pose> extra_subgoals;
+  // Drop a parameter whose HFVC command cannot be synthesised at the perceived start pose (the
+  // same problem the skill solves first, sim/hfvc_skill_problem.h, with `skill`'s options and the
+  // context's mass and frictions). Such a parameter ends synthesis_failed before anything moves:
+  // it is no action, and in the training data it drowned the informative labels (85 % of the
+  // HFVC executions of the first training shards).
+  bool check_synthesis = true;
+  SkillOptions skill;
 };
 
 struct PickPlaceGenerationOptions {
@@ -208,6 +225,11 @@ struct ParameterSet {
 // Never throws on a bad state: an object pose outside the shelf, a degenerate primitive or a
 // missing robot model is status kBadContext with a message.
 ParameterSet generate_parameters(const SkillContext& context, const ParameterOptions& options = {});
+
+// The skill's first HFVC synthesis for `parameter` from the context's (perceived) pose, as
+// HfvcGenerationOptions::check_synthesis runs it: ok, or the synthesis' status and reason.
+HfvcCommand check_hfvc_synthesis(const SkillContext& context, const HfvcParameter& parameter,
+                                 const SkillOptions& skill = {});
 
 // The same parameter expressed for a simulator whose object frame at the state is
 // `actual_pose` while the parameter was generated at `perceived_pose` (perception labels the

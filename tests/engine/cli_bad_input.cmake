@@ -41,6 +41,12 @@ expect(2 "--synthesis-period" execute ${task} --skill hfvc --param 1 --params ${
 expect(2 "--synthesis-period" bench-sim --executions 1 --synthesis-period 0)
 expect(2 "--seed" perceive ${task} --seed -1)
 expect(2 "--seed" solve ${task} --seed 18446744073709551616)
+# A method whose model file is missing names the file and its option, and writes nothing.
+expect(2 "missing_dyn.spm: --dyn-model" solve ${task} --method dyn --dyn-model
+       ${dir}/missing_dyn.spm --json ${dir}/dyn.json)
+if(EXISTS ${dir}/dyn.json)
+  message(FATAL_ERROR "solve --method dyn without its model wrote --json")
+endif()
 expect(2 "--param" execute ${task} --skill hfvc --param -1 --params ${params})
 expect(2 "--count" bench-perception --count nan)
 # The frame's net (check_numeric_results) covers commands whose own checks let NaN through.
@@ -127,6 +133,49 @@ elseif(NOT (rc EQUAL 0 AND EXISTS ${dir}/ro/x.json))
   message(FATAL_ERROR "read-only directory: exit ${rc}: ${err}")
 endif()
 execute_process(COMMAND chmod 755 ${dir}/ro)
+# Every command that writes files declares them: a bad output is exit 2 naming the option before
+# any input is read (the inputs below do not even exist, and the error is still the output's),
+# and nothing is created.
+set(nothing ${dir}/does_not_exist)
+set(not_a_dir ${dir}/target.json/sub)  # below a regular file
+expect(2 "--png: .* not a directory" params ${nothing}.yaml --png ${not_a_dir})
+expect(2 "--out: .* not a directory" gen-data --out ${not_a_dir} --scenes 1)
+expect(2 "--progress-file: exists and is a symbolic link" gen-data --out ${dir}/gd3 --scenes 1
+       --progress-file ${dir}/link.json)
+expect(2 "--png: .* not a directory" data-stats ${nothing} --png ${not_a_dir})
+expect(2 "--png: .* not a directory" reach ${nothing}.yaml --png ${not_a_dir})
+expect(2 "--out: exists and is a symbolic link" train --data ${nothing} --out ${dir}/link.json)
+expect(2 "--loss-png: exists and is a symbolic link" train --data ${nothing} --out ${dir}/m.spm
+       --loss-png ${dir}/link.json)
+file(CREATE_LINK ${dir}/target.json ${dir}/lossy_loss.png SYMBOLIC)  # the default loss curve
+expect(2 "--loss-png: exists and is a symbolic link" train --data ${nothing} --out ${dir}/lossy.spm)
+expect(2 "--png: .* not a directory" eval-model --data ${nothing} --png ${not_a_dir})
+expect(2 "--out: .* not a directory" suite --count 1 --out ${not_a_dir})
+expect(2 "--markdown: exists and is a symbolic link" eval ${nothing} --markdown ${dir}/link.json)
+expect(2 "--runs: .* not a directory" eval ${nothing} --runs ${not_a_dir})
+expect(2 "--png: .* not a directory" eval ${nothing} --png ${not_a_dir})
+file(WRITE ${dir}/eval-runs-no_suite "a file where eval's default --runs directory would go\n")
+expect(2 "eval-runs-no_suite: --runs: .* not a directory" eval ${dir}/no_suite)
+expect(2 "--png: .* not a directory" solve ${nothing}.yaml --png ${not_a_dir})
+expect(2 "--log: .* not a directory" bench-labels --log ${not_a_dir})
+expect(2 "--case" bench-labels --case no_such_case --log ${dir}/labels_log)
+file(MAKE_DIRECTORY ${dir}/md)
+file(CREATE_LINK ${dir}/target.json ${dir}/md/index.json SYMBOLIC)
+expect(2 "index.json: dir: exists and is a symbolic link" merge-data ${dir}/md)
+# Bad input with good outputs: exit 2 and the output directories are not created.
+file(MAKE_DIRECTORY ${dir}/bad_suite)
+file(WRITE ${dir}/bad_suite/task_000.yaml "name: [unclosed\n")
+expect(2 "task_000.yaml" eval ${dir}/bad_suite --runs ${dir}/runs_out --png ${dir}/eval_png)
+expect(2 "does_not_exist.yaml" solve ${nothing}.yaml --png ${dir}/solve_png)
+expect(2 "does_not_exist.yaml" params ${nothing}.yaml --png ${dir}/params_png)
+expect(2 "does_not_exist.yaml" reach ${nothing}.yaml --png ${dir}/reach_png)
+expect(2 "--shard" gen-data --out ${dir}/gd4 --scenes 1 --shard 5/2)
+foreach(d runs_out eval_png solve_png params_png reach_png gd3 gd4 labels_log)
+  if(EXISTS ${dir}/${d})
+    message(FATAL_ERROR "${d} was created although the input was bad")
+  endif()
+endforeach()
+
 # Good outputs still work, and leave no temporary or probe files behind.
 expect(0 "" solvers --json ${dir}/good.json)
 file(GLOB leftovers ${dir}/.shelfplan-probe-* ${dir}/.good.json.*)

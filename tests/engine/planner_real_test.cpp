@@ -8,6 +8,7 @@
 #include "engine/planner/planner.h"
 #include "engine/planner/skill_action_generator.h"
 #include "engine/task_problem.h"
+#include "shelfplan/source_dir.h"
 
 namespace shelfplan {
 namespace {
@@ -37,8 +38,9 @@ TEST(PlannerWithSkills, FindsTheObviousOneStepPlan) {
   std::unique_ptr<Scorer> scorer = make_scorer("always", {}, &error);
   std::unique_ptr<TransitionModel> transition = make_transition_model("subgoal", {}, &error);
   const Pose goal = goal_in_perceived_frame(task.object.primitive, task.goal, seen.state.primitive);
-  PlanningProblem problem{seen.state, GoalTest{seen.state.primitive, goal}, generator.get(),
-                          scorer.get(), transition.get()};
+  PlanningProblem problem{seen.state,       GoalTest{seen.state.primitive, goal},
+                          generator.get(),  scorer.get(),
+                          transition.get(), {}};
   const PlanResult r = make_planner("rta-star")->plan(problem, {});
   ASSERT_EQ(r.status, PlanStatus::kFound) << r.message;
   ASSERT_EQ(r.steps.size(), 1u);
@@ -48,6 +50,30 @@ TEST(PlannerWithSkills, FindsTheObviousOneStepPlan) {
   const GoalTest truth{task.object.primitive, task.goal};
   EXPECT_TRUE(problem.goal.reached(r.steps[0].predicted));
   EXPECT_LT(truth.error(r.steps[0].predicted).position, 0.015);
+}
+
+TEST(PlannerWithSkills, PickPlaceOnlyGeneratesNoHfvcAndTheSamePickPlace) {
+  // only-pick-place: the generator is asked for pick-and-place only and spends nothing on
+  // HFVC; its pick-and-place actions are those of the full call, in the same order.
+  const TaskProblem task = load_task_problem(SHELFPLAN_SOURCE_DIR "/problems/tasks/demo.yaml");
+  const PerceivedState seen = perceive_state(task, task.start, 1);
+  ASSERT_TRUE(seen.ok) << seen.message;
+  const std::unique_ptr<ActionGenerator> generator = make_skill_action_generator(task);
+  const Pose goal = goal_in_perceived_frame(task.object.primitive, task.goal, seen.state.primitive);
+  const std::vector<Action> all = generator->generate(seen.state, goal, {});
+  const std::vector<Action> pp = generator->generate(seen.state, goal, {false, true});
+  std::vector<const Action*> expected;
+  for (const Action& a : all)
+    if (a.kind == SkillKind::kPickPlace) expected.push_back(&a);
+  ASSERT_FALSE(expected.empty());
+  ASSERT_LT(expected.size(), all.size());  // the full call has HFVC actions too
+  ASSERT_EQ(pp.size(), expected.size());
+  for (size_t i = 0; i < pp.size(); ++i) {
+    EXPECT_EQ(pp[i].kind, SkillKind::kPickPlace);
+    EXPECT_EQ(pp[i].grasp_index, expected[i]->grasp_index);
+    EXPECT_TRUE(pp[i].subgoal.isApprox(expected[i]->subgoal, 0));
+    EXPECT_EQ(subgoal_key(pp[i].subgoal), subgoal_key(expected[i]->subgoal));
+  }
 }
 
 }  // namespace

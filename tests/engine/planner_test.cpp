@@ -31,7 +31,8 @@ class GridGenerator : public ActionGenerator {
  public:
   GridGenerator(double step, int contacts, bool direct)
       : step_(step), contacts_(contacts), direct_(direct) {}
-  std::vector<Action> generate(const PlanningState& s, const Pose& goal) const override {
+  std::vector<Action> generate(const PlanningState& s, const Pose& goal,
+                               const SkillMask&) const override {
     std::vector<Action> out;
     const Eigen::Vector3d d[4] = {{step_, 0, 0}, {-step_, 0, 0}, {0, step_, 0}, {0, -step_, 0}};
     for (const auto& delta : d)
@@ -54,7 +55,9 @@ class GridGenerator : public ActionGenerator {
 
 class NoActions : public ActionGenerator {
  public:
-  std::vector<Action> generate(const PlanningState&, const Pose&) const override { return {}; }
+  std::vector<Action> generate(const PlanningState&, const Pose&, const SkillMask&) const override {
+    return {};
+  }
 };
 
 // p by the contact label: contact-0 always fails, others succeed with p = 0.9; "direct" 0.8.
@@ -119,7 +122,7 @@ TEST(Planner, FindsATwoStepPlanOnTheGrid) {
 
 TEST(Planner, PruningKeepsOneParameterPerSubgoal) {
   GridGenerator gen(0.05, 5, false);
-  std::vector<Action> actions = gen.generate({}, Pose::Identity());
+  std::vector<Action> actions = gen.generate({}, Pose::Identity(), {});
   ASSERT_EQ(actions.size(), 20u);
   std::vector<double> p(actions.size(), 0.5);
   for (size_t i = 0; i < actions.size(); ++i)
@@ -150,18 +153,35 @@ TEST(Planner, NoActionsIsNoPlan) {
   EXPECT_TRUE(r.steps.empty());
 }
 
-TEST(Planner, UnreachableGoalWithinDepthIsNoPlan) {
-  // Steps of 5 cm, goal 30 cm away, depth 2: the whole tree (1 + 4 + 16 nodes, 5 expansions)
-  // is searched and nothing reaches the goal.
-  GridGenerator gen(0.05, 1, false);
+// Steps of 5 cm, goal 30 cm away: the whole tree within `depth` is searched.
+PlanResult plan_whole_tree(const GridGenerator& gen, int depth) {
   LabelScorer scorer;
   Fixture f(gen, scorer, make_pose({0.3, 0, 0.05}));
   PlannerOptions o;
-  o.max_depth = 2;
+  o.max_depth = depth;
   o.max_expansions = 100;
-  const PlanResult r = f.planner->plan(f.problem, o);
+  return f.planner->plan(f.problem, o);
+}
+
+TEST(Planner, UnreachableGoalWithinDepthIsNoPlan) {
+  // Depth 2: 1 + 4 + 16 nodes, 5 expansions, and nothing reaches the goal.
+  GridGenerator gen(0.05, 1, false);
+  const PlanResult r = plan_whole_tree(gen, 2);
   EXPECT_EQ(r.status, PlanStatus::kNoPlan) << r.message;
   EXPECT_EQ(r.expansions, 5);
+}
+
+TEST(Planner, SuccessorsAreReusedAtARepeatedPose) {
+  // Depth 3: all 1 + 4 + 16 nodes of depth < 3 are expanded. Paths commute (+x then +y = +y
+  // then +x) and come back (+x then -x = the start), so only 1 + 4 + 8 distinct poses are
+  // expanded; the generator runs once per pose.
+  GridGenerator gen(0.05, 1, false);
+  const PlanResult r = plan_whole_tree(gen, 3);
+  EXPECT_EQ(r.status, PlanStatus::kNoPlan) << r.message;
+  EXPECT_EQ(r.expansions, 21);
+  EXPECT_EQ(gen.calls, 13);
+  EXPECT_EQ(r.reused, 8);
+  EXPECT_EQ(r.generated, 21 * 4);  // reused successors still count as generated
 }
 
 TEST(Planner, ExpansionLimitGivesBestPartialPlan) {

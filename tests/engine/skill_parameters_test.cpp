@@ -69,7 +69,8 @@ void expect_subgoals_free(const SkillContext& c, const ParameterSet& s) {
 void expect_counts_consistent(const ParameterSet& s) {
   EXPECT_EQ(s.count(SkillKind::kHfvc), s.hfvc_subgoals_kept * s.contacts_kept -
                                            filtered(s, FilterReason::kCarriedHandCollides) -
-                                           filtered(s, FilterReason::kApproachInfeasible));
+                                           filtered(s, FilterReason::kApproachInfeasible) -
+                                           filtered(s, FilterReason::kSynthesisInfeasible));
   EXPECT_EQ(s.hfvc_subgoal_candidates, s.hfvc_subgoals_kept + filtered_unit(s, "subgoal"));
   EXPECT_EQ(s.contact_candidates, s.contacts_kept + filtered_unit(s, "contact"));
   EXPECT_EQ(s.grasp_candidates, s.grasps_kept + filtered_unit(s, "grasp"));
@@ -134,6 +135,7 @@ TEST(SkillParameters, TopContactOnAOneCentimetreBoxIsReachable) {
   const SkillContext c = context(Primitive::cuboid(0.10, 0.10, 0.01), yawed(0, 0, 0.005));
   ParameterOptions o;
   o.skills = SkillSelection::kHfvc;
+  o.hfvc.check_synthesis = false;  // reach only: whether the slide synthesises is not the point
   const ParameterSet s = generate_parameters(c, o);
   ASSERT_EQ(s.status, ParameterStatus::kOk) << s.message;
   const std::vector<SurfacePoint> grid = contact_grid(c.primitive);
@@ -281,8 +283,11 @@ TEST(SkillParameterTypes, HandBuiltCases) {
   EXPECT_EQ(hfvc_type(ContactSide::kSide, MotionKind::kTopple), ParameterType::kSideTopple);
   for (const ParameterType t : all_parameter_types())
     EXPECT_EQ(parameter_type_from_string(to_string(t)), t);
-  // And through the generator: a front face point with a +x subgoal is a front push.
-  const ParameterSet s = generate_parameters(context(box, yawed(-0.05, 0, 0.04)), {});
+  // And through the generator: a front face point with a +x subgoal is a front push (types
+  // only: the synthesis check is off so that every pair is there).
+  ParameterOptions unchecked;
+  unchecked.hfvc.check_synthesis = false;
+  const ParameterSet s = generate_parameters(context(box, yawed(-0.05, 0, 0.04)), unchecked);
   const std::vector<SurfacePoint> grid = contact_grid(box);
   int checked = 0;
   for (const SkillParameter& p : s.parameters) {
@@ -314,6 +319,7 @@ TEST(SkillParameters, CarriedHandMustStayOutOfTheShelf) {
   const SkillContext c = context(box, yawed(0.0, 0.05, 0.07));
   ParameterOptions o;
   o.skills = SkillSelection::kHfvc;
+  o.hfvc.check_synthesis = false;  // the carried-hand filter alone
   const ParameterSet s = generate_parameters(c, o);
   const std::vector<SurfacePoint> grid = contact_grid(box);
   int front_slides = 0;
@@ -375,6 +381,53 @@ TEST(SkillParameters, ExactApproachFilterKeepsOnlyPlannableParameters) {
                                     SkillOptions{});
   for (size_t i = 0; i < exact.parameters.size(); i += 7)
     EXPECT_TRUE(planner.plan(exact.parameters[i].hfvc).feasible) << exact.parameters[i].label;
+}
+
+// The synthesis check drops exactly the parameters whose skill would fail its first synthesis
+// (the skill's own problem, sim/hfvc_skill_problem.h), and keeps the others unchanged.
+TEST(SkillParameters, SynthesisCheckDropsExactlyWhatTheSkillCannotSynthesise) {
+  for (const SkillContext& c :
+       {box_at_back_wall(), context(Primitive::cuboid(0.05, 0.07, 0.09), yawed(-0.05, 0, 0.045))}) {
+    ParameterOptions o;
+    o.skills = SkillSelection::kHfvc;
+    o.hfvc.check_synthesis = false;
+    const ParameterSet all = generate_parameters(c, o);
+    o.hfvc.check_synthesis = true;
+    const ParameterSet checked = generate_parameters(c, o);
+    ASSERT_EQ(checked.status, ParameterStatus::kOk) << checked.message;
+    expect_counts_consistent(checked);
+    std::vector<std::string> expect_kept;
+    int failing = 0;
+    for (const SkillParameter& p : all.parameters) {
+      const HfvcCommand first = check_hfvc_synthesis(c, p.hfvc);
+      if (first.ok()) {
+        expect_kept.push_back(p.label);
+      } else {
+        ++failing;
+      }
+    }
+    std::vector<std::string> kept;
+    for (const SkillParameter& p : checked.parameters) kept.push_back(p.label);
+    EXPECT_EQ(kept, expect_kept);
+    EXPECT_EQ(filtered(checked, FilterReason::kSynthesisInfeasible), failing);
+    // Both outcomes occur on these scenes, so the check is neither a no-op nor a wall.
+    EXPECT_GT(failing, 0);
+    EXPECT_FALSE(kept.empty());
+  }
+}
+
+// A push into the back wall cannot be synthesised (the wall blocks the motion): dropped.
+TEST(SkillParameters, SynthesisCheckRefusesAPushIntoTheWall) {
+  const SkillContext c = box_at_back_wall();
+  Eigen::Vector3d lo, hi;
+  world_bounds(c.primitive, c.object_pose, &lo, &hi);
+  HfvcParameter into;
+  into.contact_point = c.object_pose.inverse() * Eigen::Vector3d(lo.x(), 0, 0.04);
+  into.contact_normal = c.object_pose.linear().transpose() * -Eigen::Vector3d::UnitX();
+  into.subgoal = c.object_pose;
+  into.subgoal.translation().x() += 0.04;
+  const HfvcCommand first = check_hfvc_synthesis(c, into);
+  EXPECT_FALSE(first.ok()) << first.message;
 }
 
 TEST(SkillParameters, Deterministic) {

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 
+#include "engine/data/scene_sampler.h"
 #include "engine/task_problem.h"
 #include "geometry/scene.h"
 
@@ -35,6 +37,29 @@ TEST(TaskProblem, DescriptionAndTagsAreOptional) {
   EXPECT_FALSE(t.description.empty());
   EXPECT_EQ(t.tags.size(), 2u);
   EXPECT_THROW(parse_task_problem(base + "tags2: [x]\n", "t.yaml"), std::exception);
+}
+
+}  // namespace
+}  // namespace shelfplan
+
+namespace shelfplan {
+namespace {
+
+TEST(TaskSuite, ANearWallStartTouchesTheWall) {
+  // Within 1 mm (+ the task file's rounding), below the HFVC contact tolerance of 2 mm: the
+  // wall is a contact of the synthesis, as in gen-data's scenes.
+  int near = 0;
+  for (const SuiteTask& s : generate_suite(5, 40)) {
+    if (std::find(s.tags.begin(), s.tags.end(), "wall->wall") == s.tags.end() &&
+        std::find(s.tags.begin(), s.tags.end(), "wall->middle") == s.tags.end())
+      continue;
+    ++near;
+    const TaskProblem t = parse_task_problem(s.yaml, s.file_name);
+    const double d = distance_to_nearest_wall(t.shelf, t.object.primitive, t.start);
+    EXPECT_GE(d, -1e-4) << s.file_name;
+    EXPECT_LE(d, 0.0015) << s.file_name;
+  }
+  EXPECT_GT(near, 10);
 }
 
 }  // namespace

@@ -87,11 +87,69 @@ TEST(Perception, FindsOnlyTheWallsThatExist) {
   EXPECT_EQ(names, (std::vector<std::string>{"floor", "back"}));
 }
 
+// An object a few mm from the edge of a floor-only shelf: its inner face, its top and the
+// floor strip beside it once passed as a tilted, thick wall (normal 10-17 degrees off
+// horizontal, spread 7 mm), which cut the object short by up to 30 mm (bench-perception seed 11:
+// position errors 14.6, 19.2 and 30.3 mm). Walls must be upright and flat.
+TEST(Perception, NoFalseWallAtTheEdgeOfAFloorOnlyShelf) {
+  struct EdgeCase {
+    const char* object;
+    const char* stable_pose;
+    FloorRegion region;
+    double scale;
+  };
+  int false_walls_without_check = 0;
+  for (const EdgeCase& c : {EdgeCase{"mustard_bottle", "y-", FloorRegion::kNearLeft, 1.1},
+                            EdgeCase{"foam_brick", "y-", FloorRegion::kCornerLeft, 0.75},
+                            EdgeCase{"master_chef_can", "side", FloorRegion::kNearRight, 1.0}}) {
+    Shelf shelf;
+    shelf.type = "floor";
+    shelf.walls = walls_of_type("floor");
+    const Primitive p =
+        scaled(find_catalogue_entry(c.object)->primitive, Eigen::Vector3d::Constant(c.scale));
+    Placement pl;
+    pl.stable_pose = c.stable_pose;
+    Eigen::Vector3d lo, hi;
+    world_bounds(p, placement_pose(p, pl), &lo, &hi);
+    pl.position = floor_position(shelf, c.region, 0.5 * (hi - lo).head<2>(), 0.004);
+    const Pose pose = placement_pose(p, pl);
+    const Observation obs = observe_scene(shelf, p, pose, DepthNoise{}, 11);
+    const PerceptionResult r = perceive(obs.cloud);
+    ASSERT_EQ(r.status, PerceptionStatus::kOk) << c.object << ": " << r.message;
+    ASSERT_EQ(r.planes.size(), 1u) << c.object << ": found " << r.planes.back().plane.name;
+    const PerceptionErrors e = evaluate_perception(p, pose, r, obs.cloud);
+    EXPECT_TRUE(e.type_correct) << c.object;
+    EXPECT_LT(e.position_mm, 3.0) << c.object;
+    EXPECT_LT(e.max_dimension_mm, 6.0) << c.object;
+    // The same scene without the upright-and-flat test: the case is a real one.
+    PerceptionOptions loose;
+    loose.environment.max_wall_tilt_deg = 90;
+    loose.environment.max_wall_spread = 1;
+    false_walls_without_check += perceive(obs.cloud, loose).planes.size() > 1;
+  }
+  EXPECT_GT(false_walls_without_check, 0);
+}
+
 TEST(Perception, EmptySceneIsAStatusNotACrash) {
   LabelledCloud empty;
   const PerceptionResult r = perceive(empty);
   EXPECT_EQ(r.status, PerceptionStatus::kNoEnvironment);
   EXPECT_FALSE(r.message.empty());
+}
+
+// Points on one vertical line have no upright box (their projection across gravity is a
+// point): a status, not a crash or a zero-size box.
+TEST(Perception, SceneWithoutHorizontalExtentIsAStatus) {
+  LabelledCloud line;
+  for (int i = 0; i < 200; ++i) {
+    line.points.emplace_back(0.1, 0.2, 0.001 * i);
+    line.truth.push_back(SegmentLabel::kNone);
+    line.camera_index.push_back(0);
+  }
+  line.camera_centers.push_back(Eigen::Vector3d(-1, 0, 0.3));
+  const PerceptionResult r = perceive(line);
+  EXPECT_EQ(r.status, PerceptionStatus::kNoEnvironment);
+  EXPECT_NE(r.message.find("no area across gravity"), std::string::npos) << r.message;
 }
 
 TEST(PerceptionBench, SmallRunMeetsTheAccuracyTargets) {

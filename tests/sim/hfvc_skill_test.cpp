@@ -2,13 +2,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <random>
 
 #include "geometry/catalogue.h"
+#include "shelfplan/source_dir.h"
 #include "sim/hfvc_skill.h"
+#include "sim/hfvc_skill_problem.h"
 #include "sim/panda.h"
 #include "sim/skill_parameters.h"
 #include "sim/standard_scenes.h"
-#include "shelfplan/source_dir.h"
 
 namespace shelfplan {
 namespace {
@@ -73,9 +75,9 @@ TEST(HfvcSkill, TopContactSlideDragsABoxAlongTheWall) {
   spec.object_pose.linear() =
       Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   spec.object_pose.translation() << 0.05, 0.276, 0.0365;
-  const std::vector<HfvcParameter> params = load_hfvc_parameters(
-      std::string(SHELFPLAN_SOURCE_DIR) + "/problems/execute/demo_hfvc.yaml", spec.object_pose,
-      spec.object.primitive, spec.shelf);
+  const std::vector<HfvcParameter> params =
+      load_hfvc_parameters(std::string(SHELFPLAN_SOURCE_DIR) + "/problems/execute/demo_hfvc.yaml",
+                           spec.object_pose, spec.object.primitive, spec.shelf);
   const auto it = std::find_if(params.begin(), params.end(), [](const HfvcParameter& p) {
     return p.label == "top-slide-to-the-front";
   });
@@ -134,6 +136,60 @@ TEST(HfvcSkill, ExecutionsFromARestoredStateAreIdentical) {
   EXPECT_TRUE(world.save() == after_a);
   EXPECT_EQ(a.reached_pose.matrix(), b.reached_pose.matrix());
   EXPECT_EQ(a.steps, b.steps);
+}
+
+TEST(HfvcSkill, TheSynthesisAssumesAFingertipPatch) {
+  // A point push on open floor leaves the yaw about the hand point free (not well posed: the box
+  // may turn away under the finger); the fingertip's 5 mm patch resists that torsion.
+  const WorldSpec spec = push_box_world_spec();
+  const World world(spec);
+  const HfvcParameter p = front_push_parameter(spec, 0.05);
+  const SkillOptions o;
+  const HfvcProblem patch = hfvc_skill_problem(world, p, o, spec.object_pose);
+  EXPECT_EQ(patch.hand.num_points(), o.hand_patch_points);
+  EXPECT_GE(patch.hand.num_points(), 3);
+  const HfvcCommand with_patch = HfvcSynthesizer(patch, o.hfvc).synthesize(spec.object_pose);
+  ASSERT_TRUE(with_patch.ok()) << with_patch.message;
+  EXPECT_TRUE(with_patch.diagnostics.well_posed);
+  SkillOptions point = o;
+  point.hand_patch_points = 1;
+  const HfvcProblem single = hfvc_skill_problem(world, p, point, spec.object_pose);
+  EXPECT_EQ(single.hand.num_points(), 1);
+  const HfvcCommand with_point = HfvcSynthesizer(single, o.hfvc).synthesize(spec.object_pose);
+  ASSERT_TRUE(with_point.ok()) << with_point.message;
+  EXPECT_FALSE(with_point.diagnostics.well_posed);
+}
+
+TEST(HfvcSkill, ContactModesDoNotFlipUnderPoseEstimateNoise) {
+  // A box pushed along the right wall it stands 1 mm from: with 0.7 mm of pose-estimate noise
+  // per axis, the library's 0.5 mm stick/separation tolerances flip the wall and floor contacts
+  // between sliding and separating from one synthesis to the next; the skill's do not.
+  WorldSpec spec = push_box_world_spec();
+  spec.object_pose.translation().y() = -(spec.shelf.width() / 2 - 0.05 - 0.001);
+  const HfvcParameter p = front_push_parameter(spec, 0.05);
+  auto flips = [&](const ContactOptions& c) {
+    const std::vector<Plane> planes = spec.shelf.planes();
+    const std::vector<EnvironmentContact> truth =
+        find_environment_contacts(spec.object.primitive, spec.object_pose, p.subgoal, planes, c);
+    int walls = 0;
+    for (const EnvironmentContact& e : truth) walls += e.plane == "right";
+    EXPECT_GT(walls, 0) << "the wall is a contact";
+    std::mt19937_64 rng(3);
+    std::normal_distribution<double> n(0, 0.0007);
+    int flipped = 0;
+    for (int k = 0; k < 20; ++k) {
+      Pose est = spec.object_pose;
+      est.translation() += Eigen::Vector3d(n(rng), n(rng), n(rng));
+      for (const EnvironmentContact& e :
+           find_environment_contacts(spec.object.primitive, est, p.subgoal, planes, c))
+        for (const EnvironmentContact& t : truth)
+          if (t.plane == e.plane && t.object_point.isApprox(e.object_point) && t.mode != e.mode)
+            ++flipped;
+    }
+    return flipped;
+  };
+  EXPECT_EQ(flips(SkillOptions{}.hfvc.contacts), 0);
+  EXPECT_GT(flips(ContactOptions{}), 0);  // the library defaults: the test can tell
 }
 
 }  // namespace

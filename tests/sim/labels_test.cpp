@@ -216,5 +216,18 @@ TEST(Labels, HeldOutStyleSubset) {
   }
 }
 
+TEST(Labels, ALightObjectPushedAwayByTheApproachIsInContact) {
+  // The 28 g foam brick slides away under the approaching fingertip before the F/T reading
+  // reaches 1 N: that used to end no_contact although the hand was pushing it.
+  const std::vector<LabelCase> cases = label_bench_cases();
+  const auto it = std::find_if(cases.begin(), cases.end(),
+                               [](const LabelCase& c) { return c.name == "brick-front-push"; });
+  ASSERT_NE(it, cases.end());
+  const LabelCaseResult r = run_label_case(*it, SkillOptions{});
+  EXPECT_NE(r.outcome.status, ExecutionStatus::kNoContact) << r.outcome.message;
+  EXPECT_GE(r.outcome.contact_time_s, 0) << r.outcome.message;
+  EXPECT_GE(r.outcome.established_time_s, 0) << r.outcome.message;
+}
+
 }  // namespace
 }  // namespace shelfplan

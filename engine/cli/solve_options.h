@@ -1,0 +1,86 @@
+#pragma once
+// The options of one `shelfplan solve` run that `eval` passes on to each of its solve workers
+// (and `bench-planner` partly): defined once here so the commands cannot drift apart.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine/planner/method.h"
+#include "geometry/input_error.h"
+
+namespace shelfplan::cli {
+
+struct SolveRunOptions {
+  std::string model;      // --model: learned precondition model ("" = the shipped one)
+  std::string dyn_model;  // --dyn-model: method dyn's model ("" = models/hfvc_dyn.spm)
+  double budget_s = 0;    // --budget: planning budget per call (0 = the task's)
+  int max_actions = 0;    // --max-actions (0 = the task's max_replans)
+  double time_limit_s = 900;
+};
+
+inline void add_model_options(CLI::App& app, SolveRunOptions* o) {
+  app.add_option("--model", o->model,
+                 "Learned precondition model file (methods ours, only-pick-place, no-replan); "
+                 "default: models/hfvc_precondition.spm");
+  app.add_option("--dyn-model", o->dyn_model,
+                 "Model of method dyn, trained with `shelfplan train --variant dyn` (its "
+                 "preconditions and reached poses); default: models/hfvc_dyn.spm");
+}
+
+inline void add_planning_budget_option(CLI::App& app, SolveRunOptions* o) {
+  app.add_option("--budget", o->budget_s, "Planning budget per call (s; default: each task's)")
+      ->check(CLI::Range(0.01, 1e4));
+}
+
+inline void add_run_limit_options(CLI::App& app, SolveRunOptions* o) {
+  add_planning_budget_option(app, o);
+  app.add_option("--max-actions", o->max_actions,
+                 "Executed actions per run before giving up (default: each task's)")
+      ->check(CLI::Range(1, 100));
+  app.add_option("--time-limit", o->time_limit_s, "Wall-clock limit of one run (s)")
+      ->check(CLI::Range(1.0, 1e6));
+}
+
+// The same options as `shelfplan solve` arguments (eval's workers).
+inline std::vector<std::string> solve_arguments(const SolveRunOptions& o) {
+  std::vector<std::string> args;
+  if (!o.model.empty()) args.insert(args.end(), {"--model", o.model});
+  if (!o.dyn_model.empty()) args.insert(args.end(), {"--dyn-model", o.dyn_model});
+  if (o.budget_s > 0) args.insert(args.end(), {"--budget", std::to_string(o.budget_s)});
+  if (o.max_actions > 0) args.insert(args.end(), {"--max-actions", std::to_string(o.max_actions)});
+  args.insert(args.end(), {"--time-limit", std::to_string(o.time_limit_s)});
+  return args;
+}
+
+// The task files (*.yaml) of a directory, sorted; not a directory or none is exit 2.
+inline std::vector<std::string> task_files(const std::string& dir) {
+  namespace fs = std::filesystem;
+  if (!fs::is_directory(dir)) throw InputError(dir, 0, 0, "dir", "not a directory");
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw InputError(dir, 0, 0, "dir", "no *.yaml task files");
+  return files;
+}
+
+// A --methods list ("ours,no-pc"); empty gives `fallback`. An unknown name is exit 2.
+inline std::vector<std::string> parse_methods(const std::string& list,
+                                              const std::vector<std::string>& fallback) {
+  std::vector<std::string> out;
+  for (size_t a = 0; a <= list.size();) {
+    const size_t b = std::min(list.find(',', a), list.size());
+    if (b > a) out.push_back(list.substr(a, b - a));
+    a = b + 1;
+  }
+  if (out.empty()) out = fallback;
+  for (const std::string& m : out)
+    if (!find_method(m))
+      throw InputError("--methods", 0, 0, "--methods", "unknown method '" + m + "'");
+  return out;
+}
+
+}  // namespace shelfplan::cli

@@ -1,0 +1,49 @@
+#include "sim/hfvc_skill_problem.h"
+
+#include "sim/hfvc_skill.h"
+#include "sim/world.h"
+
+namespace shelfplan {
+
+HfvcSkillScene hfvc_skill_scene(const World& world) {
+  HfvcSkillScene s;
+  s.primitive = world.spec().object.primitive;
+  s.mass = world.spec().object.mass;
+  s.shelf = world.spec().shelf;
+  s.env_friction = world.spec().object.friction;
+  s.finger_friction = world.options().finger_friction;
+  return s;
+}
+
+HfvcProblem hfvc_skill_problem(const HfvcSkillScene& scene, const HfvcParameter& p,
+                               const SkillOptions& o, const Pose& current) {
+  HfvcProblem problem;
+  problem.name = p.label;
+  problem.primitive = scene.primitive;
+  problem.mass = scene.mass;
+  problem.shelf = scene.shelf;
+  problem.current = current;
+  problem.subgoal = p.subgoal;
+  const Eigen::Vector3d n = p.contact_normal.normalized();
+  problem.hand =
+      o.hand_patch_points > 1
+          ? HandContact::patch_at(p.contact_point, n, o.hand_patch_radius, o.hand_patch_points)
+          : HandContact::at(p.contact_point, n);
+  problem.env_friction = scene.env_friction;
+  problem.hand_friction =
+      assumed_hand_friction(scene.finger_friction, scene.env_friction, o.hand_friction_factor);
+  return problem;
+}
+
+HfvcProblem hfvc_skill_problem(const World& world, const HfvcParameter& p, const SkillOptions& o,
+                               const Pose& current) {
+  return hfvc_skill_problem(hfvc_skill_scene(world), p, o, current);
+}
+
+HfvcCommand hfvc_start_synthesis(const HfvcSkillScene& scene, const HfvcParameter& p,
+                                 const SkillOptions& o, const Pose& current) {
+  HfvcSynthesizer synth(hfvc_skill_problem(scene, p, o, current), o.hfvc);
+  return synth.synthesize(current);
+}
+
+}  // namespace shelfplan
