@@ -60,69 +60,83 @@ struct PickPlaceMotionPlanner::Impl {
   SkillOptions o;
   PickPlaceOptions pp;
   CollisionChecker at_start;
+  std::vector<Eigen::Vector3d> points;  // the object's model points (carried-object check)
+  std::vector<Plane> planes;
   Impl(const PlanningScene& s, const SkillOptions& so, const PickPlaceOptions& ppo)
       : scene(s),
         o(so),
         pp(ppo),
-        at_start(*s.model, s.robot_base, s.shelf, s.object, s.object_pose) {}
+        at_start(*s.model, s.robot_base, s.shelf, s.object, s.object_pose),
+        points(s.object.primitive.model_points()),
+        planes(s.shelf.planes()) {}
 
-  bool plan_grasp(const Grasp& g, const Pose& placement, const CollisionChecker& at_place,
-                  PickPlaceMotion* plan, std::string* why) const {
-    const Pose T_O = scene.object_pose;
-    const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-    const Pose G0 = T_O * g.object_T_tcp;
-    const double back = g.depth + pp.pregrasp_clearance;
-    const Pose pre0 = shifted(G0, -back * G0.linear().col(2));
-    const Pose lift0 = shifted(G0, o.lift_height * up);
-    const Pose G1 = shifted(placement * g.object_T_tcp, o.place_clearance * up);
-    const Pose above1 = shifted(G1, o.lift_height * up);
-    const Pose post1 = shifted(G1, -back * G1.linear().col(2));
-    const double open = panda::kFingerMax, held = 0.5 * g.width;
-    // The open fingers straddle the object with little room for wide grasps: give them at most
-    // half of that room as clearance.
-    const double finger_margin = std::min(o.collision_margin, 0.5 * (open - held));
-    const double m = o.collision_margin;
-    auto free_open = [&](const CollisionChecker& c) {
-      return [&c, m, finger_margin](const Eigen::VectorXd& q) {
-        return !c.check(q, m, true, false).collides && !c.check(q, finger_margin, true).collides;
-      };
-    };
-    // Carrying: the arm must clear the shelf, and the carried object (where the grasp puts it)
-    // the walls; the floor only needs to be not penetrated (the object starts and ends on it).
+  // Carrying: the arm must clear the shelf, and the carried object (where the grasp puts it)
+  // the walls; the floor only needs to be not penetrated (the object starts and ends on it).
+  Accept carry_check(const Grasp& g) const {
     const Pose tcp_T_object = g.object_T_tcp.inverse();
-    const std::vector<Eigen::Vector3d> pts = scene.object.primitive.model_points();
-    const std::vector<Plane> planes = scene.shelf.planes();
+    const double m = o.collision_margin, wall = pp.carried_object_margin;
     const int tcp = scene.tcp_link();
-    const Accept carry = [&](const Eigen::VectorXd& q) {
+    return [this, tcp_T_object, m, wall, tcp](const Eigen::VectorXd& q) {
       if (at_start.check(q, m, false).collides) return false;
       const Pose T = scene.model->link_pose(scene.robot_base, q, tcp) * tcp_T_object;
       for (const Plane& p : planes) {
-        const double need = p.name == "floor" ? -0.002 : pp.carried_object_margin;
-        for (const Eigen::Vector3d& x : pts)
+        const double need = p.name == "floor" ? -0.002 : wall;
+        for (const Eigen::Vector3d& x : points)
           if (p.signed_distance(T * x) < need) return false;
       }
       return true;
     };
+  }
 
+  // The open fingers straddle the object with little room for wide grasps: give them at most
+  // half of that room as clearance.
+  Accept open_hand_check(const CollisionChecker& c, const Grasp& g) const {
+    const double m = o.collision_margin;
+    const double finger_margin = std::min(m, 0.5 * (panda::kFingerMax - 0.5 * g.width));
+    return [&c, m, finger_margin](const Eigen::VectorXd& q) {
+      return !c.check(q, m, true, false).collides && !c.check(q, finger_margin, true).collides;
+    };
+  }
+
+  // Entry to the pre-grasp pose, the descent to the grasp and the lift: everything before the
+  // placement matters (the part of the motion a parameter generator can check per grasp).
+  bool plan_pick(const Grasp& g, PickPlaceMotion* plan, std::string* why) const {
+    const Pose G0 = scene.object_pose * g.object_T_tcp;
+    const Pose pre0 = shifted(G0, -(g.depth + pp.pregrasp_clearance) * G0.linear().col(2));
+    const Pose lift0 = shifted(G0, o.lift_height * Eigen::Vector3d::UnitZ());
     plan->grasp = g;
     std::string w;
-    const auto a = plan_tcp_approach(scene, at_start, {pre0}, true, open, o, &w);
+    const auto a = plan_tcp_approach(scene, at_start, {pre0}, true, panda::kFingerMax, o, &w);
     if (!a) {
       *why = "pre-grasp: " + w;
       return false;
     }
     plan->approach = *a;
     const double jump = pp.max_joint_jump;
-    if (!ik_line(scene, o.ik, jump, a->line.back(), pre0, G0, free_open(at_start), &plan->descend,
-                 &w)) {
+    if (!ik_line(scene, o.ik, jump, a->line.back(), pre0, G0, open_hand_check(at_start, g),
+                 &plan->descend, &w)) {
       *why = "descent to the grasp: " + w;
       return false;
     }
-    if (!ik_line(scene, o.ik, jump, with_fingers(plan->descend.back(), held), G0, lift0, carry,
-                 &plan->lift, &w)) {
+    if (!ik_line(scene, o.ik, jump, with_fingers(plan->descend.back(), 0.5 * g.width), G0, lift0,
+                 carry_check(g), &plan->lift, &w)) {
       *why = "lift: " + w;
       return false;
     }
+    return true;
+  }
+
+  bool plan_grasp(const Grasp& g, const Pose& placement, const CollisionChecker& at_place,
+                  PickPlaceMotion* plan, std::string* why) const {
+    if (!plan_pick(g, plan, why)) return false;
+    const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+    const Pose G1 = shifted(placement * g.object_T_tcp, o.place_clearance * up);
+    const Pose above1 = shifted(G1, o.lift_height * up);
+    const Pose post1 = shifted(G1, -(g.depth + pp.pregrasp_clearance) * G1.linear().col(2));
+    const double jump = pp.max_joint_jump;
+    const Accept carry = carry_check(g);
+    std::string w;
+    const Pose lift0 = shifted(scene.object_pose * g.object_T_tcp, o.lift_height * up);
     if (!ik_line(scene, o.ik, jump, plan->lift.back(), lift0, above1, carry, &plan->transfer, &w)) {
       *why = "transfer: " + w;
       return false;
@@ -131,8 +145,8 @@ struct PickPlaceMotionPlanner::Impl {
       *why = "placing: " + w;
       return false;
     }
-    if (!ik_line(scene, o.ik, jump, with_fingers(plan->lower.back(), open), G1, post1,
-                 free_open(at_place), &plan->retreat, &w)) {
+    if (!ik_line(scene, o.ik, jump, with_fingers(plan->lower.back(), panda::kFingerMax), G1, post1,
+                 open_hand_check(at_place, g), &plan->retreat, &w)) {
       *why = "retreat: " + w;
       return false;
     }
@@ -172,6 +186,15 @@ PickPlaceMotion PickPlaceMotionPlanner::plan(const PickPlaceParameter& p) const 
     why = g.label + ": " + w;
   }
   out.message = "no grasp with a feasible pick-and-place motion (last: " + why + ")";
+  return out;
+}
+
+PickPlaceMotion PickPlaceMotionPlanner::plan_pick(const Grasp& grasp) const {
+  PickPlaceMotion out;
+  out.grasps_tried = 1;
+  std::string why;
+  out.feasible = impl_->plan_pick(grasp, &out, &why);
+  out.message = out.feasible ? "grasp " + grasp.label : grasp.label + ": " + why;
   return out;
 }
 

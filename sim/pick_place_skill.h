@@ -80,6 +80,10 @@ class PickPlaceMotionPlanner {
   PickPlaceMotionPlanner(const PickPlaceMotionPlanner&) = delete;
   PickPlaceMotionPlanner& operator=(const PickPlaceMotionPlanner&) = delete;
   PickPlaceMotion plan(const PickPlaceParameter& parameter) const;
+  // Only the part before the placement (entry, descent, lift) with this grasp: what plan()
+  // checks first for every placement, so a grasp it rejects fails every parameter using it.
+  // The result has approach, descend and lift filled when feasible.
+  PickPlaceMotion plan_pick(const Grasp& grasp) const;
 
  private:
   struct Impl;

@@ -50,6 +50,7 @@ class SolveCommand : public Command {
     options.dyn_model_path = run_.dyn_model;
     options.max_actions = run_.max_actions > 0 ? run_.max_actions : task.planner.max_replans;
     options.time_limit_s = run_.time_limit_s;
+    options.avoid_failed_attempts = !run_.repeat_failures;
     options.seed = common.seed_given ? common.seed : task.seed;
     options.record_logs = !png_.empty();
     // HFVC synthesis backend: --solver, else the task's `solver`.

@@ -19,6 +19,8 @@ struct SolveRunOptions {
   double budget_s = 0;    // --budget: planning budget per call (0 = the task's)
   int max_actions = 0;    // --max-actions (0 = the task's max_replans)
   double time_limit_s = 900;
+  bool repeat_failures =
+      false;  // --repeat-failures: no FailedAttempts memory (the reference's loop)
 };
 
 inline void add_model_options(CLI::App& app, SolveRunOptions* o) {
@@ -42,6 +44,9 @@ inline void add_run_limit_options(CLI::App& app, SolveRunOptions* o) {
       ->check(CLI::Range(1, 100));
   app.add_option("--time-limit", o->time_limit_s, "Wall-clock limit of one run (s)")
       ->check(CLI::Range(1.0, 1e6));
+  app.add_flag("--repeat-failures", o->repeat_failures,
+               "Let the planner choose again an action that was just executed from the same "
+               "perceived pose without moving the object (off by default)");
 }
 
 // The same options as `shelfplan solve` arguments (eval's workers).
@@ -52,6 +57,7 @@ inline std::vector<std::string> solve_arguments(const SolveRunOptions& o) {
   if (o.budget_s > 0) args.insert(args.end(), {"--budget", std::to_string(o.budget_s)});
   if (o.max_actions > 0) args.insert(args.end(), {"--max-actions", std::to_string(o.max_actions)});
   args.insert(args.end(), {"--time-limit", std::to_string(o.time_limit_s)});
+  if (o.repeat_failures) args.push_back("--repeat-failures");
   return args;
 }
 

@@ -40,7 +40,8 @@ std::string generator_json(const GenDataOptions& options);
 // What a seed produces also depends on the code: bump this whenever parameter generation, the
 // skills or the labels change, so that merge-data refuses to mix shards of two behaviours
 // (resuming a run with a newer build). 2: HFVC parameters pass the skill's start synthesis.
-inline constexpr int kGenDataBehaviour = 2;
+// 3: pick-and-place grasps pass the skill's own entry, descent and lift planning.
+inline constexpr int kGenDataBehaviour = 3;
 
 struct ShardRange {
   uint32_t index = 0, count = 1;

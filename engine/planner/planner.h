@@ -9,6 +9,7 @@
 
 #include "engine/planner/action.h"
 #include "engine/planner/action_generator.h"
+#include "engine/planner/failed_attempts.h"
 #include "engine/planner/goal_test.h"
 #include "engine/planner/planning_state.h"
 #include "engine/planner/scorer.h"
@@ -49,6 +50,7 @@ struct PlanResult {
   long scored = 0;     // actions given to the scorer
   long kept = 0;       // successors after pruning
   int reused = 0;      // expansions at a pose already expanded: the successors were reused
+  long excluded = 0;   // start actions left out as already tried (PlanningProblem::tried_at_start)
   double best_p = 0;   // largest p among the root's successors
   double time_s = 0;
 };
@@ -60,6 +62,9 @@ struct PlanningProblem {
   Scorer* scorer = nullptr;
   const TransitionModel* transition = nullptr;
   SkillMask skills;  // the method's skills (only-pick-place: no HFVC)
+  // Actions already executed from this very state without moving the object (the loop's
+  // FailedAttempts): the start node does not offer them again.
+  std::vector<AttemptSignature> tried_at_start;
 };
 
 class Planner {

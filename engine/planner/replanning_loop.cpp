@@ -118,6 +118,7 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
                       task.planner.goal_rotation_tolerance};
 
   World world(task_world_spec(task));
+  FailedAttempts tried;
   for (int round = 0;; ++round) {
     const Pose true_pose = world.object_pose();
     if (result.plan_length >= options.max_actions) {
@@ -140,7 +141,9 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
       break;
     }
     say("  perceive  " + seen.message);
-    const PlanningProblem problem = planning_problem(setup, task, seen.state, generator);
+    PlanningProblem problem = planning_problem(setup, task, seen.state, generator);
+    tried.observe(seen.state.pose);
+    if (options.avoid_failed_attempts) problem.tried_at_start = tried.at_current_pose();
     if (problem.goal.reached(seen.state.pose)) {
       result.message = "the perceived object passes the goal test";
       break;
@@ -154,6 +157,7 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
                   plan.expansions,
                   plan.generated,
                   plan.kept,
+                  plan.excluded,
                   static_cast<int>(plan.steps.size()),
                   plan.best_p,
                   plan.steps.empty() ? 0.0 : plan.steps[0].p,
@@ -163,8 +167,10 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
     result.plans.push_back(pr);
     say(fmt("  plan      %.2f s, ", plan.time_s) + std::to_string(plan.expansions) +
         " nodes expanded, " + std::to_string(plan.generated) + " parameters, " +
-        std::to_string(plan.kept) + " kept, best p " + fmt("%.2f", plan.best_p) + ": " +
-        to_string(plan.status) + " (" + plan.message + ")");
+        std::to_string(plan.kept) + " kept" +
+        (plan.excluded ? ", " + std::to_string(plan.excluded) + " already tried here" : "") +
+        ", best p " + fmt("%.2f", plan.best_p) + ": " + to_string(plan.status) + " (" +
+        plan.message + ")");
     if (plan.steps.empty()) {
       result.message = std::string("planner: ") + to_string(plan.status) + ": " + plan.message;
       break;
@@ -183,6 +189,7 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
       // Every action starts from the ready posture, as every data-generation execution does:
       // after a fault the arm may be left pressed against the shelf.
       world.set_robot_configuration(panda_ready_posture());
+      if (k == 0) tried.executing(step.action, from);
       say(std::string("  execute   ") + to_string(step.action.kind) + " " +
           to_string(step.action.type) + fmt(" (p %.2f)", step.p));
       // The parameter is written in the perceived object frame: the simulator's frame may

@@ -27,7 +27,10 @@ struct SolveOptions {
   double softmax_temperature = 0.1;
   uint64_t seed = 0;
   bool record_logs = false;  // keep each execution's log (for --png)
-  SkillOptions skill;        // execution (HFVC solver, gains, ...)
+  // Do not re-plan an action that was just executed from the same (perceived) pose without
+  // moving the object (engine/planner/failed_attempts.h); false = the reference's loop.
+  bool avoid_failed_attempts = true;
+  SkillOptions skill;  // execution (HFVC solver, gains, ...)
 };
 
 struct ActionRecord {
@@ -46,6 +49,7 @@ struct PlanRecord {
   std::string message;
   int expansions = 0;
   long generated = 0, kept = 0;
+  long excluded = 0;  // start actions left out as already tried from this pose
   int length = 0;
   double best_p = 0, first_p = 0, time_s = 0;
   double perception_position_error_mm = 0, perception_rotation_error_deg = 0;

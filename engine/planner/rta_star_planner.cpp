@@ -112,6 +112,13 @@ class RtaStarPlanner : public Planner {
     }
     std::vector<Action> actions = cached->second;
     result->generated += static_cast<long>(actions.size());
+    if (id == 0 && !problem.tried_at_start.empty())
+      result->excluded += static_cast<long>(std::erase_if(actions, [&](const Action& a) {
+        const AttemptSignature s = attempt_signature(a, state.pose);
+        for (const AttemptSignature& t : problem.tried_at_start)
+          if (same_attempt(s, t)) return true;
+        return false;
+      }));
     if (actions.empty()) return {};
     std::vector<Action> kept;
     std::vector<double> p;

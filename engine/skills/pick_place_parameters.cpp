@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "engine/skills/generators.h"
 #include "engine/skills/subgoals.h"
@@ -43,6 +44,19 @@ std::vector<Orientation> placement_orientations(const SkillContext& ctx,
   return out;
 }
 
+// The skill's planner as execute_pick_place builds it (SkillOptions defaults, the arm at the
+// ready posture), with this generator's pre-grasp clearance.
+std::unique_ptr<PickPlaceMotionPlanner> exact_pick_planner(const SkillContext& ctx,
+                                                           const PickPlaceGenerationOptions& o) {
+  ObjectSpec object;
+  object.primitive = ctx.primitive;
+  PlanningScene scene = planning_scene(ctx.robot_base, ctx.shelf, object, ctx.object_pose);
+  if (ctx.robot) scene.model = ctx.robot;
+  PickPlaceOptions pp;
+  pp.pregrasp_clearance = o.pregrasp_clearance;
+  return std::make_unique<PickPlaceMotionPlanner>(scene, SkillOptions{}, pp);
+}
+
 struct PickCheck {
   bool done = false;
   ReachStatus status = ReachStatus::kUnreachable;
@@ -61,6 +75,8 @@ void add_pick_place_parameters(const SkillContext& ctx, const ParameterOptions& 
   set->grasp_candidates += static_cast<int>(ng);
   std::vector<PickCheck> pick(ng);
   std::vector<double> pick_cost(ng);
+  std::unique_ptr<PickPlaceMotionPlanner> motion;
+  if (opt.reach.exact_pick_motion) motion = exact_pick_planner(ctx, o);
   for (size_t g = 0; g < ng; ++g) {
     const Grasp& grasp = data.grasps[g];
     pick_cost[g] = shelf_approach_cost(T_O.linear() * grasp.approach);
@@ -75,6 +91,11 @@ void add_pick_place_parameters(const SkillContext& ctx, const ParameterOptions& 
         std::min(opt.reach.collision_margin, 0.5 * (panda::kFingerMax - 0.5 * grasp.width));
     pick[g].status = reach.grasp(pre0, G0, finger_margin, &pick[g].q);
     pick[g].done = true;
+    if (pick[g].status == ReachStatus::kOk && motion && !motion->plan_pick(grasp).feasible) {
+      pick[g].status = ReachStatus::kUnreachable;
+      ++set->filtered[FilterReason::kGraspMotionInfeasible];
+      continue;
+    }
     if (pick[g].status == ReachStatus::kOk) {
       ++set->grasps_kept;
     } else {

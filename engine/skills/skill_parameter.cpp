@@ -69,6 +69,8 @@ const char* to_string(FilterReason r) {
       return "grasp_collides";
     case FilterReason::kGraspUnreachable:
       return "grasp_unreachable";
+    case FilterReason::kGraspMotionInfeasible:
+      return "grasp_motion_infeasible";
     case FilterReason::kPlacementCollides:
       return "placement_collides";
     case FilterReason::kPlacementOffFloor:
@@ -95,6 +97,7 @@ const char* unit_of(FilterReason r) {
     case FilterReason::kGraspFromBelowOrBehind:
     case FilterReason::kGraspCollides:
     case FilterReason::kGraspUnreachable:
+    case FilterReason::kGraspMotionInfeasible:
       return "grasp";
     default:
       return "placement";

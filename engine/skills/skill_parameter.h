@@ -101,11 +101,13 @@ enum class FilterReason {
   kGraspFromBelowOrBehind,     // grasp: the hand would come from below or through the back
   kGraspCollides,              // grasp: the hand at the pre-grasp or grasp hits shelf/object
   kGraspUnreachable,           // grasp: no collision-free arm configuration at the grasp
+  kGraspMotionInfeasible,      // grasp: the skill's own planner finds no entry, descent and lift
+                               // (only with ReachOptions::exact_pick_motion)
   kPlacementCollides,          // placement: the object there intersects the shelf
   kPlacementOffFloor,          // placement: beyond a floor edge without a wall
   kPlacementNoGrasp,           // placement: no picked grasp is collision-free and reachable there
 };
-constexpr int kFilterReasonCount = 14;
+constexpr int kFilterReasonCount = 15;
 const char* to_string(FilterReason reason);  // "subgoal_intersects_shelf", ...
 const char* unit_of(FilterReason reason);    // "subgoal", "contact", "grasp", "placement"
 
@@ -131,6 +133,12 @@ struct ReachOptions {
   // on every parameter that passed, and drop those it rejects. Exact (what execute_hfvc will
   // find) but it costs IK along every line per parameter: off by default.
   bool exact_hfvc_approach = false;
+  // Plan every reachable grasp's entry through the opening, descent and lift with the
+  // pick-and-place skill's own planner (sim/pick_place_skill.h, plan_pick) and drop the grasps
+  // it rejects. Without it most pick-and-place actions the planner chose ended no_approach
+  // ("pre-grasp: straight entry blocked or discontinuous": the grasp pose alone is reachable,
+  // the 1 cm line into the shelf is not). Once per grasp and state, not per placement.
+  bool exact_pick_motion = true;
   // Before IK, poses that put joint 7 farther from joint 2 than the sum of the link offsets
   // between them (computed from the model) are unreachable without asking IK.
 };

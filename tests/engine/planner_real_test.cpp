@@ -38,9 +38,13 @@ TEST(PlannerWithSkills, FindsTheObviousOneStepPlan) {
   std::unique_ptr<Scorer> scorer = make_scorer("always", {}, &error);
   std::unique_ptr<TransitionModel> transition = make_transition_model("subgoal", {}, &error);
   const Pose goal = goal_in_perceived_frame(task.object.primitive, task.goal, seen.state.primitive);
-  PlanningProblem problem{seen.state,       GoalTest{seen.state.primitive, goal},
-                          generator.get(),  scorer.get(),
-                          transition.get(), {}};
+  PlanningProblem problem{seen.state,
+                          GoalTest{seen.state.primitive, goal},
+                          generator.get(),
+                          scorer.get(),
+                          transition.get(),
+                          {},
+                          {}};
   const PlanResult r = make_planner("rta-star")->plan(problem, {});
   ASSERT_EQ(r.status, PlanStatus::kFound) << r.message;
   ASSERT_EQ(r.steps.size(), 1u);

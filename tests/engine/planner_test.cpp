@@ -107,6 +107,24 @@ TEST(Planner, FindsTheObviousOneStepPlan) {
   EXPECT_DOUBLE_EQ(r.best_p, 0.9);
 }
 
+// An action already tried from the start without moving the object is not offered there
+// again: the planner finds the next best plan instead of the same one.
+TEST(Planner, ActionsTriedAtTheStartAreNotOfferedAgain) {
+  GridGenerator gen(0.05, 3, true);
+  LabelScorer scorer;
+  const Pose goal = make_pose({0.12, -0.07, 0.05});
+  Fixture f(gen, scorer, goal);
+  const PlanResult first = f.planner->plan(f.problem, {});
+  ASSERT_EQ(first.status, PlanStatus::kFound) << first.message;
+  ASSERT_EQ(first.steps[0].action.label, "direct");
+  f.problem.tried_at_start = {attempt_signature(first.steps[0].action, f.problem.start.pose)};
+  const PlanResult again = f.planner->plan(f.problem, {});
+  EXPECT_EQ(again.excluded, 1);
+  ASSERT_FALSE(again.steps.empty()) << again.message;
+  EXPECT_NE(again.steps[0].action.label, "direct");
+  EXPECT_GT((again.steps[0].predicted.translation() - goal.translation()).norm(), 0.01);
+}
+
 TEST(Planner, FindsATwoStepPlanOnTheGrid) {
   GridGenerator gen(0.05, 3, false);
   LabelScorer scorer;

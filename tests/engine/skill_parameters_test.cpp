@@ -90,6 +90,16 @@ void expect_counts_consistent(const ParameterSet& s) {
     EXPECT_EQ(per_subgoal[i], s.subgoals[i].parameters);
 }
 
+// A 5 x 7 x 9 cm box in the middle of a shelf without a top wall. Under the full shelf's top
+// slab the default base has no grasp of it whose entry, descent and lift the pick-and-place
+// skill can plan (front grasps: "straight entry blocked"), so the tests that need both skills
+// use this one.
+SkillContext open_middle_box() {
+  Shelf open_top;
+  open_top.walls = walls_of_type("no_top");
+  return context(Primitive::cuboid(0.05, 0.07, 0.09), yawed(-0.05, 0.0, 0.045), open_top);
+}
+
 // A 5 x 10 x 8 cm box with its back face on the back wall, in the middle of the width.
 SkillContext box_at_back_wall() {
   const Shelf shelf;
@@ -149,7 +159,7 @@ TEST(SkillParameters, TopContactOnAOneCentimetreBoxIsReachable) {
 }
 
 TEST(SkillParameters, CountsPerKindInTheOpenMiddle) {
-  const SkillContext c = context(Primitive::cuboid(0.05, 0.07, 0.09), yawed(-0.05, 0.0, 0.045));
+  const SkillContext c = open_middle_box();
   const ParameterSet s = generate_parameters(c);
   ASSERT_EQ(s.status, ParameterStatus::kOk) << s.message;
   // Free all round: all 16 subgoals stay; the bottom face's 4 points cannot be reached.
@@ -339,7 +349,7 @@ TEST(SkillParameters, CarriedHandMustStayOutOfTheShelf) {
 }
 
 TEST(SkillParameters, ExtraSubgoalsAndPlacementsGoThroughTheSameFilters) {
-  const SkillContext c = context(Primitive::cuboid(0.05, 0.07, 0.09), yawed(-0.05, 0.0, 0.045));
+  const SkillContext c = open_middle_box();
   ParameterOptions o;
   const Pose goal = yawed(0.0, 0.05, 0.045, 20);
   const Pose in_wall = yawed(0.0, c.shelf.width() / 2, 0.045);  // half inside the left wall
@@ -381,6 +391,47 @@ TEST(SkillParameters, ExactApproachFilterKeepsOnlyPlannableParameters) {
                                     SkillOptions{});
   for (size_t i = 0; i < exact.parameters.size(); i += 7)
     EXPECT_TRUE(planner.plan(exact.parameters[i].hfvc).feasible) << exact.parameters[i].label;
+}
+
+// With the pick-and-place skill's own planner checking every grasp's entry, descent and lift,
+// each kept parameter's grasp is one execute_pick_place can pick with, and the set is the
+// cheap filter's minus exactly the grasps the planner rejects. Deep in the shelf and in a
+// corner the straight entry of some grasps is blocked, so the filter does remove some.
+TEST(SkillParameters, PickMotionFilterKeepsOnlyGraspsTheSkillCanPick) {
+  const Shelf shelf;
+  int dropped = 0;
+  for (const SkillContext& c :
+       {context(Primitive::cuboid(0.06, 0.09, 0.12), yawed(0.0, 0.0, 0.06, 20)),
+        context(Primitive::cuboid(0.05, 0.05, 0.10),
+                yawed(shelf.depth() / 2 - 0.06, shelf.width() / 2 - 0.06, 0.05, 45)),
+        context(Primitive::cylinder(0.035, 0.10), yawed(0.12, -0.2, 0.05))}) {
+    ParameterOptions o;
+    o.skills = SkillSelection::kPickPlace;
+    o.reach.exact_pick_motion = false;
+    const ParameterSet fast = generate_parameters(c, o);
+    o.reach.exact_pick_motion = true;
+    const ParameterSet exact = generate_parameters(c, o);
+    expect_counts_consistent(exact);
+    const int rejected = filtered(exact, FilterReason::kGraspMotionInfeasible);
+    EXPECT_EQ(exact.grasps_kept + rejected, fast.grasps_kept);
+    dropped += rejected;
+    ObjectSpec object;
+    object.primitive = c.primitive;
+    const PickPlaceMotionPlanner planner(
+        planning_scene(c.robot_base, c.shelf, object, c.object_pose), SkillOptions{});
+    std::set<int> checked;
+    for (const SkillParameter& p : exact.parameters) {
+      ASSERT_TRUE(p.pick_place.grasp.has_value());
+      if (!checked.insert(p.grasp_index).second) continue;
+      const PickPlaceMotion m = planner.plan_pick(*p.pick_place.grasp);
+      EXPECT_TRUE(m.feasible) << p.label << ": " << m.message;
+    }
+    std::set<std::string> fast_labels;
+    for (const SkillParameter& p : fast.parameters) fast_labels.insert(p.label);
+    for (const SkillParameter& p : exact.parameters)
+      EXPECT_TRUE(fast_labels.count(p.label)) << p.label;
+  }
+  EXPECT_GT(dropped, 0);
 }
 
 // The synthesis check drops exactly the parameters whose skill would fail its first synthesis
@@ -456,7 +507,7 @@ TEST(SkillParameters, BadContextIsAStatus) {
 // The file `params --json` writes, read back as `execute` reads it, onto a simulated object
 // whose frame is labelled differently (perception's x is the simulator's y) and 2 mm off.
 TEST(SkillParameters, ParameterFileRoundTripRebasesOntoTheSimulatedFrame) {
-  const SkillContext c = context(Primitive::cuboid(0.05, 0.07, 0.09), yawed(-0.05, 0.0, 0.045));
+  const SkillContext c = open_middle_box();
   const ParameterSet s = generate_parameters(c, {});
   ASSERT_GT(s.count(SkillKind::kHfvc), 0);
   ASSERT_GT(s.count(SkillKind::kPickPlace), 0);

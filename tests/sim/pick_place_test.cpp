@@ -8,10 +8,10 @@
 
 #include "geometry/input_error.h"
 #include "geometry/scene.h"
+#include "shelfplan/source_dir.h"
 #include "sim/grasp.h"
 #include "sim/pick_place_skill.h"
 #include "sim/skill_parameters.h"
-#include "shelfplan/source_dir.h"
 
 namespace shelfplan {
 namespace {
@@ -259,6 +259,48 @@ TEST(PickPlaceSkill, InfeasibleGraspIsNoApproachAndTouchesNothing) {
   EXPECT_EQ(out.status, ExecutionStatus::kNoApproach) << out.message;
   EXPECT_FALSE(out.preconditions_satisfied);
   EXPECT_TRUE(world.save() == before);
+}
+
+}  // namespace
+}  // namespace shelfplan
+
+namespace shelfplan {
+namespace {
+
+// plan_pick is the first part of plan(): a grasp whose whole motion plans picks, and a grasp
+// whose plan fails before the placement ("pre-grasp", "descent", "lift") does not pick.
+TEST(PickPlaceSkill, PickPlanIsThePartOfTheWholePlanBeforeThePlacement) {
+  World world(middle_spec());
+  const PickPlaceMotionPlanner planner(planning_scene(world), SkillOptions{});
+  const Pose placement =
+      placement_pose(world.spec().object.primitive, Placement{{0.0, -0.15}, 0.0, "z-"});
+  GraspOptions go;
+  go.max_width = SkillOptions{}.max_grasp_width;
+  int whole = 0;
+  for (const Grasp& g :
+       ranked_grasps(world.spec().object.primitive, world.object_pose(), placement, go)) {
+    PickPlaceParameter p;
+    p.grasp = g;
+    p.placement = placement;
+    const PickPlaceMotion all = planner.plan(p);
+    const PickPlaceMotion pick = planner.plan_pick(g);
+    SCOPED_TRACE(g.label + ": " + all.message + " / " + pick.message);
+    const bool failed_early = all.message.find("pre-grasp") != std::string::npos ||
+                              all.message.find("descent to the grasp") != std::string::npos ||
+                              all.message.find("lift") != std::string::npos;
+    if (all.feasible) {
+      ++whole;
+      EXPECT_TRUE(pick.feasible);
+      EXPECT_EQ(pick.lift.size(), all.lift.size());
+    }
+    if (failed_early) {
+      EXPECT_FALSE(pick.feasible);
+    }
+    if (!all.feasible && !failed_early) {
+      EXPECT_TRUE(pick.feasible);
+    }
+  }
+  EXPECT_GT(whole, 0);
 }
 
 }  // namespace
