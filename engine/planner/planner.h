@@ -25,6 +25,13 @@ struct PlannerOptions {
   // parameter at p = 0.9 is e^2 = 7.4 times likelier than one at p = 0.7.
   double softmax_temperature = 0.1;
   uint64_t seed = 0;
+  // A successor the transition model leaves where its parent is (a placement on the spot the
+  // object already occupies, a dyn prediction of no motion) cannot make progress, yet it costs
+  // nothing and keeps the parent's heuristic, so with the budget exhausted it can be the best
+  // open node: the 2026-12-21 evaluation executed such pick-and-places (put back where they
+  // were picked) up to 9 times in a row. Successors closer than this to their parent are dropped.
+  double min_motion = 0.005;               // m
+  double min_rotation = 3.0 * M_PI / 180;  // rad (either suffices to count as motion)
 };
 
 enum class PlanStatus {
@@ -46,12 +53,13 @@ struct PlanResult {
   std::string message;
   std::vector<PlannedStep> steps;  // empty when the start already passes the goal test
   int expansions = 0;
-  long generated = 0;  // actions produced by the successor function
-  long scored = 0;     // actions given to the scorer
-  long kept = 0;       // successors after pruning
-  int reused = 0;      // expansions at a pose already expanded: the successors were reused
-  long excluded = 0;   // start actions left out as already tried (PlanningProblem::tried_at_start)
-  double best_p = 0;   // largest p among the root's successors
+  long generated = 0;   // actions produced by the successor function
+  long scored = 0;      // actions given to the scorer
+  long kept = 0;        // successors after pruning
+  int reused = 0;       // expansions at a pose already expanded: the successors were reused
+  long excluded = 0;    // start actions left out as already tried (PlanningProblem::tried_at_start)
+  long motionless = 0;  // successors dropped because they leave the object where it is
+  double best_p = 0;    // largest p among the root's successors
   double time_s = 0;
 };
 

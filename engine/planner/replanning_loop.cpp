@@ -96,7 +96,8 @@ PlanningProblem planning_problem(const MethodSetup& setup, const TaskProblem& ta
           &generator,
           setup.scorer.get(),
           setup.transition.get(),
-          {setup.method->hfvc, setup.method->pick_place}};
+          {setup.method->hfvc, setup.method->pick_place},
+          {}};
 }
 
 SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator,

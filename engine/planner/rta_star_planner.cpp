@@ -138,7 +138,6 @@ class RtaStarPlanner : public Planner {
         p.push_back(all[i]);
       }
     }
-    result->kept += static_cast<long>(kept.size());
     const TransitionResult t = problem.transition->predict(state, kept);
     if (!t.ok || t.poses.size() != kept.size()) {
       *error = t.ok ? "transition model " + problem.transition->name() + " returned " +
@@ -150,6 +149,10 @@ class RtaStarPlanner : public Planner {
     const std::vector<Pose>& poses = t.poses;
     std::vector<int> children;
     for (size_t i = 0; i < kept.size(); ++i) {
+      if (motionless(state.pose, poses[i], options)) {
+        ++result->motionless;
+        continue;
+      }
       Node child;
       child.parent = id;
       child.depth = nodes_[id].depth + 1;
@@ -161,7 +164,13 @@ class RtaStarPlanner : public Planner {
       children.push_back(static_cast<int>(nodes_.size()));
       nodes_.push_back(std::move(child));
     }
+    result->kept += static_cast<long>(children.size());
     return children;
+  }
+
+  static bool motionless(const Pose& from, const Pose& to, const PlannerOptions& o) {
+    return (to.translation() - from.translation()).norm() < o.min_motion &&
+           rotation_angle(from.linear().transpose() * to.linear()) < o.min_rotation;
   }
 
   static bool score(const PlanningProblem& problem, const PlanningState& state,

@@ -42,10 +42,12 @@ class GridGenerator : public ActionGenerator {
       Action a = move_action(s.pose, goal.translation() - s.pose.translation(), "direct");
       out.push_back(a);
     }
+    if (stay) out.push_back(move_action(s.pose, Eigen::Vector3d(0.002, 0, 0), "stay"));
     ++calls;
     return out;
   }
   mutable int calls = 0;
+  bool stay = false;  // also offer an action that leaves the object (almost) where it is
 
  private:
   double step_;
@@ -123,6 +125,23 @@ TEST(Planner, ActionsTriedAtTheStartAreNotOfferedAgain) {
   ASSERT_FALSE(again.steps.empty()) << again.message;
   EXPECT_NE(again.steps[0].action.label, "direct");
   EXPECT_GT((again.steps[0].predicted.translation() - goal.translation()).norm(), 0.01);
+}
+
+// An action that leaves the object where it is costs nothing and keeps the start's heuristic:
+// without the motionless filter it would be the best open node once the budget runs out.
+TEST(Planner, ActionsThatDoNotMoveTheObjectAreNoSuccessors) {
+  GridGenerator gen(0.05, 1, false);
+  gen.stay = true;
+  LabelScorer scorer;
+  Fixture f(gen, scorer, make_pose({0.5, 0.5, 0.05}));  // far: the budget runs out first
+  PlannerOptions o;
+  o.max_expansions = 3;
+  const PlanResult r = f.planner->plan(f.problem, o);
+  ASSERT_EQ(r.status, PlanStatus::kBudgetExhausted) << r.message;
+  ASSERT_FALSE(r.steps.empty());
+  for (const PlannedStep& s : r.steps) EXPECT_NE(s.action.label, "stay");
+  EXPECT_EQ(r.motionless, r.expansions);  // one stay per expanded node
+  EXPECT_EQ(r.kept, 4 * r.expansions);
 }
 
 TEST(Planner, FindsATwoStepPlanOnTheGrid) {
