@@ -40,8 +40,8 @@ Pose se3_exp(const Vector6d& xi) {
   const Eigen::Vector3d v = xi.head<3>(), w = xi.tail<3>();
   Pose T = Pose::Identity();
   const double t = w.norm();
-  T.linear() = t < 1e-12 ? Eigen::Matrix3d::Identity()
-                         : Eigen::AngleAxisd(t, w / t).toRotationMatrix();
+  T.linear() =
+      t < 1e-12 ? Eigen::Matrix3d::Identity() : Eigen::AngleAxisd(t, w / t).toRotationMatrix();
   T.translation() = so3_left_jacobian(w) * v;
   return T;
 }
@@ -63,6 +63,11 @@ double rotation_angle(const Eigen::Matrix3d& R) {
 double pose_distance(const Pose& a, const Pose& b) {
   return (a.translation() - b.translation()).norm() +
          0.5 * rotation_angle(a.linear().transpose() * b.linear());
+}
+
+bool poses_within(const Pose& a, const Pose& b, double position, double rotation) {
+  return (a.translation() - b.translation()).norm() <= position &&
+         rotation_angle(a.linear().transpose() * b.linear()) <= rotation;
 }
 
 double add_distance(const Pose& a, const Pose& b, const std::vector<Eigen::Vector3d>& points) {

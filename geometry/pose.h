@@ -22,6 +22,8 @@ double rotation_angle(const Eigen::Matrix3d& R);
 
 // D(A, B) = |p_A - p_B| + 0.5 * angle(R_A^T R_B): metres plus half radians, the planner's cost.
 double pose_distance(const Pose& a, const Pose& b);
+// Whether b is within `position` (m) and `rotation` (rad) of a, both bounds inclusive.
+bool poses_within(const Pose& a, const Pose& b, double position, double rotation);
 
 // Average distance between corresponding model points (ADD), in metres.
 double add_distance(const Pose& a, const Pose& b, const std::vector<Eigen::Vector3d>& points);

@@ -98,12 +98,19 @@ struct PickPlaceMotionPlanner::Impl {
     };
   }
 
+  // The hand backed off a grasp pose along its approach axis (pre-grasp, post-place), and
+  // lifted above it.
+  Pose backed_off(const Pose& G, const Grasp& g) const {
+    return shifted(G, -(g.depth + pp.pregrasp_clearance) * G.linear().col(2));
+  }
+  Pose lifted(const Pose& G) const { return shifted(G, o.lift_height * Eigen::Vector3d::UnitZ()); }
+
   // Entry to the pre-grasp pose, the descent to the grasp and the lift: everything before the
   // placement matters (the part of the motion a parameter generator can check per grasp).
   bool plan_pick(const Grasp& g, PickPlaceMotion* plan, std::string* why) const {
     const Pose G0 = scene.object_pose * g.object_T_tcp;
-    const Pose pre0 = shifted(G0, -(g.depth + pp.pregrasp_clearance) * G0.linear().col(2));
-    const Pose lift0 = shifted(G0, o.lift_height * Eigen::Vector3d::UnitZ());
+    const Pose pre0 = backed_off(G0, g);
+    const Pose lift0 = lifted(G0);
     plan->grasp = g;
     std::string w;
     const auto a = plan_tcp_approach(scene, at_start, {pre0}, true, panda::kFingerMax, o, &w);
@@ -131,12 +138,12 @@ struct PickPlaceMotionPlanner::Impl {
     if (!plan_pick(g, plan, why)) return false;
     const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
     const Pose G1 = shifted(placement * g.object_T_tcp, o.place_clearance * up);
-    const Pose above1 = shifted(G1, o.lift_height * up);
-    const Pose post1 = shifted(G1, -(g.depth + pp.pregrasp_clearance) * G1.linear().col(2));
+    const Pose above1 = lifted(G1);
+    const Pose post1 = backed_off(G1, g);
     const double jump = pp.max_joint_jump;
     const Accept carry = carry_check(g);
     std::string w;
-    const Pose lift0 = shifted(scene.object_pose * g.object_T_tcp, o.lift_height * up);
+    const Pose lift0 = lifted(scene.object_pose * g.object_T_tcp);
     if (!ik_line(scene, o.ik, jump, plan->lift.back(), lift0, above1, carry, &plan->transfer, &w)) {
       *why = "transfer: " + w;
       return false;

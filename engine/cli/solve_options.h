@@ -19,8 +19,8 @@ struct SolveRunOptions {
   double budget_s = 0;    // --budget: planning budget per call (0 = the task's)
   int max_actions = 0;    // --max-actions (0 = the task's max_replans)
   double time_limit_s = 900;
-  bool repeat_failures =
-      false;  // --repeat-failures: no FailedAttempts memory (the reference's loop)
+  // --repeat-failures: no FailedAttempts memory (the reference's loop)
+  bool repeat_failures = false;
 };
 
 inline void add_model_options(CLI::App& app, SolveRunOptions* o) {

@@ -20,10 +20,7 @@ AttemptSignature attempt_signature(const Action& a, const Pose& object_pose) {
 
 bool same_attempt(const AttemptSignature& a, const AttemptSignature& b,
                   const AttemptMatchOptions& o) {
-  if (a.kind != b.kind) return false;
-  if ((a.subgoal.translation() - b.subgoal.translation()).norm() > o.position) return false;
-  if (rotation_angle(a.subgoal.linear().transpose() * b.subgoal.linear()) > o.rotation)
-    return false;
+  if (a.kind != b.kind || !poses_within(a.subgoal, b.subgoal, o.position, o.rotation)) return false;
   if ((a.contact - b.contact).norm() > o.position) return false;
   if ((a.grasp_tcp - b.grasp_tcp).norm() > o.position) return false;
   const bool axes = a.approach.squaredNorm() > 0 && b.approach.squaredNorm() > 0;
@@ -32,8 +29,7 @@ bool same_attempt(const AttemptSignature& a, const AttemptSignature& b,
 
 void FailedAttempts::observe(const Pose& perceived) {
   const bool still =
-      have_pose_ && (perceived.translation() - last_.translation()).norm() <= o_.still_position &&
-      rotation_angle(perceived.linear().transpose() * last_.linear()) <= o_.still_rotation;
+      have_pose_ && poses_within(last_, perceived, o_.still_position, o_.still_rotation);
   if (!still) {
     failed_.clear();
     last_ = perceived;  // the reference pose of the new stay

@@ -36,7 +36,6 @@ class FailedAttempts {
   struct Options {
     double still_position = 0.005;             // m: the object did not move ...
     double still_rotation = 3.0 * M_PI / 180;  // ... rad, between two perceptions
-    AttemptMatchOptions match;
   };
   FailedAttempts() = default;
   explicit FailedAttempts(const Options& o) : o_(o) {}

@@ -30,8 +30,8 @@ struct PlannerOptions {
   // nothing and keeps the parent's heuristic, so with the budget exhausted it can be the best
   // open node: the 2026-12-21 evaluation executed such pick-and-places (put back where they
   // were picked) up to 9 times in a row. Successors closer than this to their parent are dropped.
-  double min_motion = 0.005;               // m
-  double min_rotation = 3.0 * M_PI / 180;  // rad (either suffices to count as motion)
+  double min_motion = 0.005;               // m (within both: motionless)
+  double min_rotation = 3.0 * M_PI / 180;  // rad
 };
 
 enum class PlanStatus {

@@ -149,7 +149,7 @@ class RtaStarPlanner : public Planner {
     const std::vector<Pose>& poses = t.poses;
     std::vector<int> children;
     for (size_t i = 0; i < kept.size(); ++i) {
-      if (motionless(state.pose, poses[i], options)) {
+      if (poses_within(state.pose, poses[i], options.min_motion, options.min_rotation)) {
         ++result->motionless;
         continue;
       }
@@ -166,11 +166,6 @@ class RtaStarPlanner : public Planner {
     }
     result->kept += static_cast<long>(children.size());
     return children;
-  }
-
-  static bool motionless(const Pose& from, const Pose& to, const PlannerOptions& o) {
-    return (to.translation() - from.translation()).norm() < o.min_motion &&
-           rotation_angle(from.linear().transpose() * to.linear()) < o.min_rotation;
   }
 
   static bool score(const PlanningProblem& problem, const PlanningState& state,

@@ -7,6 +7,7 @@
 #include "engine/skills/skill_parameter.h"
 #include "geometry/contact_grid.h"
 #include "sim/hfvc_skill_problem.h"
+#include "sim/motion_planning.h"
 
 namespace shelfplan {
 
@@ -26,6 +27,10 @@ HfvcSkillScene synthesis_scene(const SkillContext& context);
 
 void add_hfvc_parameters(const SkillContext& context, const ParameterOptions& options,
                          const PrimitiveData& data, ReachChecker& reach, ParameterSet* set);
+// The scene the skills' own planners (sim/hfvc_approach.h, sim/pick_place_skill.h) see from a
+// context: the perceived primitive at its pose, the arm at the ready posture.
+PlanningScene skill_planning_scene(const SkillContext& context);
+
 void add_pick_place_parameters(const SkillContext& context, const ParameterOptions& options,
                                const PrimitiveData& data, ReachChecker& reach, ParameterSet* set);
 

@@ -88,11 +88,7 @@ void add_hfvc_parameters(const SkillContext& ctx, const ParameterOptions& o,
 
   std::unique_ptr<HfvcApproachPlanner> exact;
   if (o.reach.exact_hfvc_approach) {
-    ObjectSpec object;
-    object.primitive = ctx.primitive;
-    PlanningScene scene = planning_scene(ctx.robot_base, ctx.shelf, object, ctx.object_pose);
-    if (ctx.robot) scene.model = ctx.robot;
-    exact = std::make_unique<HfvcApproachPlanner>(scene, SkillOptions{});
+    exact = std::make_unique<HfvcApproachPlanner>(skill_planning_scene(ctx), SkillOptions{});
   }
   const HfvcSkillScene scene = synthesis_scene(ctx);
   for (const int s : kept) {

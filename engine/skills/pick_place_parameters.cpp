@@ -48,13 +48,9 @@ std::vector<Orientation> placement_orientations(const SkillContext& ctx,
 // ready posture), with this generator's pre-grasp clearance.
 std::unique_ptr<PickPlaceMotionPlanner> exact_pick_planner(const SkillContext& ctx,
                                                            const PickPlaceGenerationOptions& o) {
-  ObjectSpec object;
-  object.primitive = ctx.primitive;
-  PlanningScene scene = planning_scene(ctx.robot_base, ctx.shelf, object, ctx.object_pose);
-  if (ctx.robot) scene.model = ctx.robot;
   PickPlaceOptions pp;
   pp.pregrasp_clearance = o.pregrasp_clearance;
-  return std::make_unique<PickPlaceMotionPlanner>(scene, SkillOptions{}, pp);
+  return std::make_unique<PickPlaceMotionPlanner>(skill_planning_scene(ctx), SkillOptions{}, pp);
 }
 
 struct PickCheck {

@@ -45,6 +45,14 @@ std::string context_problem(const SkillContext& c) {
 
 }  // namespace
 
+PlanningScene skill_planning_scene(const SkillContext& ctx) {
+  ObjectSpec object;
+  object.primitive = ctx.primitive;
+  PlanningScene scene = planning_scene(ctx.robot_base, ctx.shelf, object, ctx.object_pose);
+  if (ctx.robot) scene.model = ctx.robot;
+  return scene;
+}
+
 const char* to_string(FilterReason r) {
   switch (r) {
     case FilterReason::kSubgoalIntersectsShelf:
