@@ -25,6 +25,8 @@ const char* to_string(PlanStatus s) {
       return "no_plan";
     case PlanStatus::kBudgetExhausted:
       return "budget_exhausted";
+    case PlanStatus::kDepthLimited:
+      return "depth_limited";
     case PlanStatus::kError:
       return "error";
   }

@@ -32,15 +32,24 @@ struct PlannerOptions {
   // were picked) up to 9 times in a row. Successors closer than this to their parent are dropped.
   double min_motion = 0.005;               // m (within both: motionless)
   double min_rotation = 3.0 * M_PI / 180;  // rad
+  // When every node within max_depth has been expanded and none reaches the goal, return the
+  // path to the best node (status depth_limited) instead of nothing (no_plan), as real-time
+  // search commits to a first action whenever it has one. Off: on the 100-task suite it left
+  // success unchanged (ours 9 %, no-pc 12 %) and raised plan time per task from 6.5 to 10.6 s
+  // (docs/planning.md, 2026-12-21).
+  bool commit_when_depth_limited = false;
 };
 
 enum class PlanStatus {
   kFound,            // a path whose last predicted pose passes the goal test
   kNoPlan,           // the search space was exhausted (no successors / depth limit everywhere)
   kBudgetExhausted,  // expansions or time used up first; steps = path to the best open node
+  kDepthLimited,     // every node within max_depth expanded, none reaches the goal; steps = path
+                     // to the best node (only with PlannerOptions::commit_when_depth_limited)
   kError,            // the scorer or transition model failed (message says why)
 };
-const char* to_string(PlanStatus s);  // "found", "no_plan", "budget_exhausted", "error"
+const char* to_string(
+    PlanStatus s);  // "found", "no_plan", "budget_exhausted", "depth_limited", "error"
 
 struct PlannedStep {
   Action action;

@@ -6,7 +6,9 @@
 // predicted probability. The search stops at the first generated node that passes the goal
 // test. When the expansions or the time run out first, the path to the best open node is
 // returned (status budget_exhausted): the generated node with the smallest f: real-time search
-// commits to its first action anyway.
+// commits to its first action anyway. A search that expanded every node within the depth
+// without reaching the goal ends no_plan, or, with commit_when_depth_limited, returns the path
+// to its best node (status depth_limited).
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -85,12 +87,13 @@ class RtaStarPlanner : public Planner {
         open.push(c);
       }
     }
-    return finish(PlanStatus::kNoPlan,
-                  nodes_.size() == 1
-                      ? "no applicable action at the start"
-                      : "every node within depth " + std::to_string(options.max_depth) +
-                            " expanded, none reaches the goal",
-                  -1);
+    if (nodes_.size() == 1)
+      return finish(PlanStatus::kNoPlan, "no applicable action at the start", -1);
+    const std::string exhausted = "every node within depth " + std::to_string(options.max_depth) +
+                                  " expanded, none reaches the goal";
+    if (!options.commit_when_depth_limited) return finish(PlanStatus::kNoPlan, exhausted, -1);
+    return finish(PlanStatus::kDepthLimited, exhausted + "; path to the best node",
+                  best_open(open));
   }
 
  private:

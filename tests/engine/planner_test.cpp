@@ -1,7 +1,7 @@
 // The planner on synthetic successor models: a plane grid where every action moves the object
 // by one step in x or y, with scorers whose p is known. Checks appendix C's behaviour: the
-// one-step plan is found, pruning keeps one parameter per subgoal, an unreachable goal ends
-// no_plan, the budget is respected.
+// one-step plan is found, pruning keeps one parameter per subgoal, a goal out of reach within the
+// depth ends no_plan (or depth_limited, when asked to commit), the budget is respected.
 #include "engine/planner/planner.h"
 
 #include <gtest/gtest.h>
@@ -200,12 +200,33 @@ PlanResult plan_whole_tree(const GridGenerator& gen, int depth) {
   return f.planner->plan(f.problem, o);
 }
 
+TEST(Planner, UnreachableGoalWithinDepthCommitsToTheBestNode) {
+  // Depth 2, goal 30 cm along +x, steps of 5 cm at p = 0.9 (contact-1; contact-0 fails): the
+  // whole tree is expanded and nothing reaches the goal. Like real-time search the planner
+  // still moves, and its first action goes towards the goal.
+  GridGenerator gen(0.05, 2, false);
+  LabelScorer scorer;
+  Fixture f(gen, scorer, make_pose({0.3, 0, 0.05}));
+  PlannerOptions o;
+  o.max_depth = 2;
+  o.max_expansions = 100;
+  o.commit_when_depth_limited = true;
+  const PlanResult r = f.planner->plan(f.problem, o);
+  EXPECT_EQ(r.status, PlanStatus::kDepthLimited) << r.message;
+  EXPECT_EQ(r.expansions, 5);
+  ASSERT_FALSE(r.steps.empty());
+  EXPECT_NEAR(r.steps[0].predicted.translation().x(), 0.05, 1e-9);
+  EXPECT_NEAR(r.steps[0].predicted.translation().y(), 0.0, 1e-9);
+  EXPECT_GT(r.steps[0].p, 0.5);
+}
+
 TEST(Planner, UnreachableGoalWithinDepthIsNoPlan) {
-  // Depth 2: 1 + 4 + 16 nodes, 5 expansions, and nothing reaches the goal.
+  // By default (commit_when_depth_limited off) an exhausted tree ends the search without a plan.
   GridGenerator gen(0.05, 1, false);
   const PlanResult r = plan_whole_tree(gen, 2);
   EXPECT_EQ(r.status, PlanStatus::kNoPlan) << r.message;
   EXPECT_EQ(r.expansions, 5);
+  EXPECT_TRUE(r.steps.empty());
 }
 
 TEST(Planner, SuccessorsAreReusedAtARepeatedPose) {
