@@ -179,6 +179,23 @@ ReachStatus ReachChecker::solve(const Pose& tcp, double per_finger, int mode, do
   return r.status == IkStatus::kRejected ? ReachStatus::kCollides : ReachStatus::kUnreachable;
 }
 
+namespace {
+
+// The order in which pre-contact poses go to IK: roll 0 of every hand axis (straight, then
+// tilted), then roll 90 deg of every axis, then 180 and 270 (the same hand shapes as 0 and 90,
+// only joint 7 differs). IK tries are capped (ReachOptions::max_ik_poses), and the generation
+// order (axis by axis, four rolls each) spent the first four on the straight axis, which the
+// arm cannot reach under a top wall: with 4 tries no top contact of a thin box was found.
+std::vector<size_t> ik_order(size_t n) {
+  std::vector<size_t> order;
+  order.reserve(n);
+  for (size_t roll = 0; roll < 4; ++roll)
+    for (size_t i = roll; i < n; i += 4) order.push_back(i);
+  return order;
+}
+
+}  // namespace
+
 ReachStatus ReachChecker::precontact(const Eigen::Vector3d& point, const Eigen::Vector3d& normal,
                                      Eigen::VectorXd* q, std::vector<Pose>* free_poses) {
   const std::vector<Pose> poses =
@@ -192,7 +209,7 @@ ReachStatus ReachChecker::precontact(const Eigen::Vector3d& point, const Eigen::
   // Poses come in fours (rolls 0, 90, 180, 270 deg of one hand axis). Rolls 180 deg apart differ
   // only in joint 7, so when the arm collided at roll r it collides at r + 180 too: skip it.
   std::vector<ReachStatus> status(poses.size(), ReachStatus::kUnreachable);
-  for (size_t i = 0; i < poses.size(); ++i) {
+  for (const size_t i : ik_order(poses.size())) {
     if (solved && free.size() >= keep) break;
     const Pose& T = poses[i];
     if (!hand_free(T, closed_, true, true) || !entry_free(T, closed_, true)) {

@@ -124,7 +124,9 @@ struct ReachOptions {
   // IK per hand pose: Ceres, few seeds (a reachable pose is found by the seed or the posture
   // almost always; unreachable ones cost every seed).
   int ik_seeds = 3;
-  int max_ik_poses = 10;  // hand poses (axis tilts x rolls) tried by IK per contact
+  // Hand poses (axis tilts x rolls) tried by IK per contact, roll 0 of every axis first
+  // (reach_check.cpp, ik_order). 4 instead of 10 since 2026-12-21: docs/planning.md.
+  int max_ik_poses = 4;
   // The hand carried with the object to the subgoal must stay out of the shelf for at least one
   // of this many collision-free pre-contact hand poses (the IK-solved one first); 0 = no check.
   int max_carried_poses = 8;
