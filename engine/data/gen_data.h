@@ -41,7 +41,8 @@ std::string generator_json(const GenDataOptions& options);
 // skills or the labels change, so that merge-data refuses to mix shards of two behaviours
 // (resuming a run with a newer build). 2: HFVC parameters pass the skill's start synthesis.
 // 3: pick-and-place grasps pass the skill's own entry, descent and lift planning.
-inline constexpr int kGenDataBehaviour = 3;
+// 4: the HFVC reach check tries 4 pre-contact poses per contact, roll-major (was 10).
+inline constexpr int kGenDataBehaviour = 4;
 
 struct ShardRange {
   uint32_t index = 0, count = 1;
