@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "geometry/collision.h"
+#include "geometry/primitive_outline.h"
 #include "geometry/raycast_scene.h"
 
 namespace shelfplan {
@@ -76,30 +77,10 @@ void draw_segment(const Canvas& cv, const Camera& cam, const Eigen::Vector3d& a,
   if (project(cam, a, &ua) && project(cam, b, &ub)) cv.line(ua, ub, c);
 }
 
-// Outline of the primitive at `pose`: a cuboid's 12 edges, a cylinder's two rims and 4 sides.
+// Outline of the primitive at `pose` (geometry/primitive_outline.h).
 void draw_outline(const Canvas& cv, const Camera& cam, const Primitive& prim, const Pose& pose) {
-  if (prim.type == PrimitiveType::kCylinder) {
-    const double r = prim.radius(), h = prim.height();
-    const int n = 24;
-    for (int k = 0; k < n; ++k) {
-      const double a0 = 2 * M_PI * k / n, a1 = 2 * M_PI * (k + 1) / n;
-      for (const double z : {-h / 2, h / 2})
-        draw_segment(cv, cam, pose * Eigen::Vector3d(r * std::cos(a0), r * std::sin(a0), z),
-                     pose * Eigen::Vector3d(r * std::cos(a1), r * std::sin(a1), z), kSubgoal);
-      if (k % (n / 4) == 0)
-        draw_segment(cv, cam, pose * Eigen::Vector3d(r * std::cos(a0), r * std::sin(a0), -h / 2),
-                     pose * Eigen::Vector3d(r * std::cos(a0), r * std::sin(a0), h / 2), kSubgoal);
-    }
-    return;
-  }
-  const Eigen::Vector3d e = 0.5 * prim.size;
-  auto corner = [&](int i) {
-    return pose * Eigen::Vector3d((i & 1) ? e.x() : -e.x(), (i & 2) ? e.y() : -e.y(),
-                                  (i & 4) ? e.z() : -e.z());
-  };
-  for (int i = 0; i < 8; ++i)
-    for (const int bit : {1, 2, 4})
-      if (!(i & bit)) draw_segment(cv, cam, corner(i), corner(i | bit), kSubgoal);
+  for (const auto& [from, to] : primitive_outline(prim, pose))
+    draw_segment(cv, cam, from, to, kSubgoal);
 }
 
 void shade_view(const RaycastScene& scene, const Camera& cam, const Canvas& cv,

@@ -8,6 +8,7 @@
 
 #include "engine/cli/command.h"
 #include "engine/cli/output.h"
+#include "engine/planner/perceive_state.h"
 #include "engine/skills/parameter_file.h"
 #include "engine/skills/parameter_render.h"
 #include "engine/skills/skill_parameter.h"
@@ -37,14 +38,10 @@ class ParamsCommand : public Command {
     Progress progress(common.quiet);
     const TaskProblem task = load_task_problem(path_);
     const double sigma = noise_ >= 0 ? noise_ : task.perception_noise;
-    DepthNoise noise;
-    noise.sigma = sigma;
-    if (sigma <= 0) noise = DepthNoise::none();
     const uint64_t seed = common.seed_given ? common.seed : task.seed;
     progress.line("perceiving " + task.name + " (3 cameras, noise " + std::to_string(sigma) +
                   " m)");
-    const Observation obs =
-        observe_scene(task.shelf, task.object.primitive, task.start, noise, seed);
+    const Observation obs = observe_task(task, task.start, seed, sigma);
     const PerceptionResult perceived = perceive(obs.cloud);
     std::printf("task        %s\n", task.name.c_str());
     if (perceived.status != PerceptionStatus::kOk) {

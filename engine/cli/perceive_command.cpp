@@ -7,6 +7,7 @@
 #include "engine/cli/command.h"
 #include "engine/cli/option_checks.h"
 #include "engine/cli/output.h"
+#include "engine/planner/perceive_state.h"
 #include "engine/task_problem.h"
 #include "geometry/image_io.h"
 #include "geometry/input_error.h"
@@ -26,22 +27,20 @@ class PerceiveCommand : public Command {
                    "no noise and no dropout)")
         ->check(number_in(0, kMaxDepthNoiseSigma));
     add_output_file(app, "--ply", ply_path_, "Write the fused cloud coloured by estimated segment");
-    add_output_directory(app, "--png", png_dir_,
-                   "Write depth_<camera>.png, truth_<camera>.png and segments_<camera>.png here");
+    add_output_directory(
+        app, "--png", png_dir_,
+        "Write depth_<camera>.png, truth_<camera>.png and segments_<camera>.png here");
   }
 
   int run(const CommonOptions& common) override {
     Progress progress(common.quiet);
     const TaskProblem task = load_task_problem(path_);
     const double sigma = noise_ >= 0 ? noise_ : task.perception_noise;
-    DepthNoise noise;
-    noise.sigma = sigma;
-    if (sigma <= 0) noise = DepthNoise::none();
     const uint64_t seed = common.seed_given ? common.seed : task.seed;
     progress.line("rendering " + task.name + " with 3 cameras, noise " + std::to_string(sigma) +
                   " m");
     const Primitive& truth = task.object.primitive;
-    const Observation obs = observe_scene(task.shelf, truth, task.start, noise, seed);
+    const Observation obs = observe_task(task, task.start, seed, sigma);
     progress.line("perceiving " + std::to_string(obs.cloud.size()) + " points");
     const PerceptionResult r = perceive(obs.cloud);
     const bool ok = r.status == PerceptionStatus::kOk;

@@ -4,14 +4,19 @@
 
 namespace shelfplan {
 
+Observation observe_task(const TaskProblem& task, const Pose& true_pose, uint64_t seed,
+                         double sigma) {
+  DepthNoise noise;
+  noise.sigma = sigma >= 0 ? sigma : task.perception_noise;
+  if (noise.sigma <= 0) noise = DepthNoise::none();
+  return observe_scene(task.shelf, task.object.primitive, true_pose, noise, seed);
+}
+
 PerceivedState perceive_state(const TaskProblem& task, const Pose& true_pose, uint64_t seed,
                               const PerceiveStateOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   PerceivedState out;
-  DepthNoise noise;
-  noise.sigma = task.perception_noise;
-  if (noise.sigma <= 0) noise = DepthNoise::none();
-  const Observation obs = observe_scene(task.shelf, task.object.primitive, true_pose, noise, seed);
+  const Observation obs = observe_task(task, true_pose, seed);
   const PerceptionResult r = perceive(obs.cloud);
   out.cloud_points = obs.cloud.size();
   out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

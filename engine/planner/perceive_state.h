@@ -29,4 +29,9 @@ struct PerceiveStateOptions {
 PerceivedState perceive_state(const TaskProblem& task, const Pose& true_pose, uint64_t seed,
                               const PerceiveStateOptions& options = {});
 
+// The virtual cameras' fused cloud of the task's scene with the object at `true_pose`, depth
+// noise `sigma` (m; < 0: the task's perception_noise, 0: none).
+Observation observe_task(const TaskProblem& task, const Pose& true_pose, uint64_t seed,
+                         double sigma = -1);
+
 }  // namespace shelfplan

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "geometry/primitive_outline.h"
 #include "geometry/raycast_scene.h"
 #include "sim/frame_renderer.h"
 #include "sim/panda.h"
@@ -72,28 +73,7 @@ struct Overlay {
     }
   }
   void outline(const Primitive& prim, const Pose& pose, const Rgb& c) const {
-    if (prim.type == PrimitiveType::kCylinder) {
-      const double r = prim.radius(), h = prim.height();
-      const int n = 24;
-      for (int k = 0; k < n; ++k) {
-        const double a0 = 2 * M_PI * k / n, a1 = 2 * M_PI * (k + 1) / n;
-        for (const double z : {-h / 2, h / 2})
-          segment(pose * Eigen::Vector3d(r * std::cos(a0), r * std::sin(a0), z),
-                  pose * Eigen::Vector3d(r * std::cos(a1), r * std::sin(a1), z), c);
-        if (k % (n / 4) == 0)
-          segment(pose * Eigen::Vector3d(r * std::cos(a0), r * std::sin(a0), -h / 2),
-                  pose * Eigen::Vector3d(r * std::cos(a0), r * std::sin(a0), h / 2), c);
-      }
-      return;
-    }
-    const Eigen::Vector3d e = 0.5 * prim.size;
-    auto corner = [&](int i) {
-      return pose * Eigen::Vector3d((i & 1) ? e.x() : -e.x(), (i & 2) ? e.y() : -e.y(),
-                                    (i & 4) ? e.z() : -e.z());
-    };
-    for (int i = 0; i < 8; ++i)
-      for (const int bit : {1, 2, 4})
-        if (!(i & bit)) segment(corner(i), corner(i | bit), c);
+    for (const auto& [from, to] : primitive_outline(prim, pose)) segment(from, to, c);
   }
 };
 
