@@ -21,6 +21,7 @@ struct SolveRunOptions {
   double time_limit_s = 900;
   // --repeat-failures: no FailedAttempts memory (the reference's loop)
   bool repeat_failures = false;
+  std::string failure_cost = "reference";  // --failure-cost (PlannerOptions::failure_cost)
 };
 
 inline void add_model_options(CLI::App& app, SolveRunOptions* o) {
@@ -47,6 +48,10 @@ inline void add_run_limit_options(CLI::App& app, SolveRunOptions* o) {
   app.add_flag("--repeat-failures", o->repeat_failures,
                "Let the planner choose again an action that was just executed from the same "
                "perceived pose without moving the object (off by default)");
+  app.add_option("--failure-cost", o->failure_cost,
+                 "What the heuristic charges for an action that may fail: reference ((1-p)*1, "
+                 "the default) or stay-put ((1-p)*(D(parent,goal)+D(parent,child)))")
+      ->check(CLI::IsMember({"reference", "stay-put"}));
 }
 
 // The same options as `shelfplan solve` arguments (eval's workers).
@@ -58,6 +63,7 @@ inline std::vector<std::string> solve_arguments(const SolveRunOptions& o) {
   if (o.max_actions > 0) args.insert(args.end(), {"--max-actions", std::to_string(o.max_actions)});
   args.insert(args.end(), {"--time-limit", std::to_string(o.time_limit_s)});
   if (o.repeat_failures) args.push_back("--repeat-failures");
+  if (o.failure_cost != "reference") args.insert(args.end(), {"--failure-cost", o.failure_cost});
   return args;
 }
 

@@ -33,6 +33,19 @@ const char* to_string(PlanStatus s) {
   return "?";
 }
 
+const char* to_string(FailureCost c) {
+  return c == FailureCost::kStayPut ? "stay-put" : "reference";
+}
+
+bool parse_failure_cost(const std::string& s, FailureCost* out) {
+  for (const FailureCost c : {FailureCost::kReference, FailureCost::kStayPut})
+    if (s == to_string(c)) {
+      *out = c;
+      return true;
+    }
+  return false;
+}
+
 std::unique_ptr<Planner> make_planner(const std::string& name) {
   for (const PlannerEntry& e : registry())
     if (e.name == name) return e.make();

@@ -17,6 +17,18 @@
 
 namespace shelfplan {
 
+// What the heuristic charges for an action that may fail (appendix C: h = p D(T, T_goal) +
+// (1 - p) 1, "a penalty of 1 if the skill fails").
+enum class FailureCost {
+  kReference,  // (1 - p) * 1, the reference's
+  // (1 - p) * (D(parent, goal) + D(parent, child)): a failed action leaves the object where it
+  // was, with the same motion still to do. Not the reference's; parameter-free, and a move
+  // away from the goal can no longer win on p alone (docs/planning.md, 2026-12-21).
+  kStayPut,
+};
+const char* to_string(FailureCost c);                             // "reference", "stay-put"
+bool parse_failure_cost(const std::string& s, FailureCost* out);  // false for unknown names
+
 struct PlannerOptions {
   double budget_s = 30;     // wall-clock budget per planning call
   int max_expansions = 10;  // nodes expanded per call
@@ -24,6 +36,7 @@ struct PlannerOptions {
   // Softmax temperature of the per-subgoal pruning: weights exp(p / T). With T = 0.1 a
   // parameter at p = 0.9 is e^2 = 7.4 times likelier than one at p = 0.7.
   double softmax_temperature = 0.1;
+  FailureCost failure_cost = FailureCost::kReference;
   uint64_t seed = 0;
   // A successor the transition model leaves where its parent is (a placement on the spot the
   // object already occupies, a dyn prediction of no motion) cannot make progress, yet it costs

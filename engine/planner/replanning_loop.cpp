@@ -84,6 +84,7 @@ MethodSetup make_method_setup(const TaskProblem& task, const SolveOptions& optio
   s.planner_options.max_expansions = task.planner.max_expansions;
   s.planner_options.max_depth = task.planner.max_depth;
   s.planner_options.softmax_temperature = options.softmax_temperature;
+  s.planner_options.failure_cost = options.failure_cost;
   return s;
 }
 

@@ -25,6 +25,7 @@ struct SolveOptions {
   int max_actions = 10;        // executed actions before giving up
   double time_limit_s = 900;   // wall clock for the whole loop (checked between actions)
   double softmax_temperature = 0.1;
+  FailureCost failure_cost = FailureCost::kReference;  // PlannerOptions::failure_cost
   uint64_t seed = 0;
   bool record_logs = false;  // keep each execution's log (for --png)
   // Do not re-plan an action that was just executed from the same (perceived) pose without

@@ -3,12 +3,12 @@
 // expansion generates every parameter, scores them in one batch, keeps one per subgoal pose
 // (softmax sampling) and predicts where each leaves the object. Edge cost: D(parent, child)
 // (d + 0.5 theta); heuristic: p * D(child, goal) + (1 - p) * 1, with p the incoming action's
-// predicted probability. The search stops at the first generated node that passes the goal
-// test. When the expansions or the time run out first, the path to the best open node is
-// returned (status budget_exhausted): the generated node with the smallest f: real-time search
-// commits to its first action anyway. A search that expanded every node within the depth
-// without reaching the goal ends no_plan, or, with commit_when_depth_limited, returns the path
-// to its best node (status depth_limited).
+// predicted probability (or, with FailureCost::kStayPut, (1 - p) * (D(parent, goal) + d)). The
+// search stops at the first generated node that passes the goal test. When the expansions or the
+// time run out first, the path to the best open node is returned (status budget_exhausted): the
+// generated node with the smallest f: real-time search commits to its first action anyway. A search
+// that expanded every node within the depth without reaching the goal ends no_plan, or, with
+// commit_when_depth_limited, returns the path to its best node (status depth_limited).
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -161,8 +161,12 @@ class RtaStarPlanner : public Planner {
       child.depth = nodes_[id].depth + 1;
       child.state = moved_state(state, poses[i]);
       child.step = {kept[i], p[i], poses[i]};
-      child.g = nodes_[id].g + pose_distance(state.pose, poses[i]);
-      child.h = p[i] * problem.goal.distance(poses[i]) + (1 - p[i]);
+      const double d = pose_distance(state.pose, poses[i]);
+      child.g = nodes_[id].g + d;
+      const double fail = options.failure_cost == FailureCost::kStayPut
+                              ? problem.goal.distance(state.pose) + d
+                              : 1.0;
+      child.h = p[i] * problem.goal.distance(poses[i]) + (1 - p[i]) * fail;
       if (id == 0) result->best_p = std::max(result->best_p, p[i]);
       children.push_back(static_cast<int>(nodes_.size()));
       nodes_.push_back(std::move(child));

@@ -254,6 +254,52 @@ TEST(Planner, ExpansionLimitGivesBestPartialPlan) {
   EXPECT_GT(r.steps[0].predicted.translation().x(), 0.01);
 }
 
+// p 0.5 for moves towards +x (the goal), 0.7 for every other move.
+class TowardsGoalIsRiskier : public Scorer {
+ public:
+  std::string name() const override { return "towards-goal-is-riskier"; }
+  ScoreResult score(const PlanningState& s, const std::vector<Action>& actions) override {
+    ScoreResult r;
+    for (const Action& a : actions)
+      r.p.push_back(a.subgoal.translation().x() > s.pose.translation().x() + 1e-9 ? 0.5 : 0.7);
+    return r;
+  }
+};
+
+// One expansion, goal 30 cm along +x, the move towards it less likely to succeed (0.5) than
+// the others (0.7). The reference's penalty of 1 for failure outweighs 10 cm of distance, so it
+// commits to a move that does not approach the goal; stay-put (a failure leaves the object
+// where it was) takes the move towards the goal.
+TEST(Planner, StayPutFailureCostPrefersProgressOverLikelihood) {
+  GridGenerator gen(0.05, 1, false);
+  TowardsGoalIsRiskier scorer;
+  Fixture f(gen, scorer, make_pose({0.3, 0, 0.05}));
+  PlannerOptions o;
+  o.max_expansions = 1;
+  const PlanResult reference = f.planner->plan(f.problem, o);
+  ASSERT_EQ(reference.status, PlanStatus::kBudgetExhausted) << reference.message;
+  ASSERT_EQ(reference.steps.size(), 1u);
+  EXPECT_LT(reference.steps[0].predicted.translation().x(), 1e-9);
+  o.failure_cost = FailureCost::kStayPut;
+  const PlanResult stay = f.planner->plan(f.problem, o);
+  ASSERT_EQ(stay.status, PlanStatus::kBudgetExhausted) << stay.message;
+  ASSERT_EQ(stay.steps.size(), 1u);
+  EXPECT_NEAR(stay.steps[0].predicted.translation().x(), 0.05, 1e-9);
+  EXPECT_DOUBLE_EQ(stay.steps[0].p, 0.5);
+}
+
+TEST(Planner, FailureCostNamesRoundTrip) {
+  for (const FailureCost c : {FailureCost::kReference, FailureCost::kStayPut}) {
+    FailureCost back =
+        c == FailureCost::kReference ? FailureCost::kStayPut : FailureCost::kReference;
+    ASSERT_TRUE(parse_failure_cost(to_string(c), &back));
+    EXPECT_EQ(back, c);
+  }
+  FailureCost unchanged = FailureCost::kStayPut;
+  EXPECT_FALSE(parse_failure_cost("optimistic", &unchanged));
+  EXPECT_EQ(unchanged, FailureCost::kStayPut);
+}
+
 TEST(Planner, TimeBudgetIsRespected) {
   GridGenerator gen(0.05, 2, false);
   LabelScorer scorer(0.05);  // 50 ms per scoring call
