@@ -77,6 +77,7 @@ class EvalCommand : public Command {
       WorkerOptions w = worker_;
       w.executable = fs::read_symlink("/proc/self/exe").string();
       w.solver = common.solver;
+      if (common.seed_given) w.seed = common.seed;
       w.quiet = common.quiet;
       failed = run_workers(mine, w);
     }

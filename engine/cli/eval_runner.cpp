@@ -22,6 +22,7 @@ pid_t spawn(const EvalRun& run, const WorkerOptions& o) {
   const std::vector<std::string> run_args = solve_arguments(o.run);
   args.insert(args.end(), run_args.begin(), run_args.end());
   if (!o.solver.empty()) args.insert(args.end(), {"--solver", o.solver});
+  if (o.seed) args.insert(args.end(), {"--seed", std::to_string(*o.seed)});
   const pid_t pid = fork();
   if (pid != 0) return pid;
   const int fd = open(run.log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);

@@ -4,6 +4,7 @@
 // already on disk are kept), and the aggregation into the reference's planning table.
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 #include "engine/cli/solve_options.h"
@@ -21,6 +22,8 @@ struct WorkerOptions {
   std::string executable;  // this shelfplan binary
   SolveRunOptions run;     // passed on to every worker
   std::string solver;      // --solver
+  // --seed: every worker runs with this seed instead of its task file's (nullopt: the task's).
+  std::optional<uint64_t> seed;
   int jobs = 2;
   bool quiet = false;
 };

@@ -86,7 +86,12 @@ class SolveCommand : public Command {
       if (!why.empty()) throw InputError(png_, 0, 0, "--png", why);
       std::printf("png       %s/plan.png\n", png_.c_str());
     }
-    if (!common.json_path.empty()) write_json_file(common.json_path, solve_json(task, method_, r));
+    if (!common.json_path.empty()) {
+      nlohmann::json j = solve_json(task, method_, r);
+      j["seed"] = options.seed;  // what reproduces the run, with the task file and the build
+      j["failure_cost"] = to_string(options.failure_cost);
+      write_json_file(common.json_path, j);
+    }
     return r.success ? kExitOk : kExitTaskFailed;
   }
 
