@@ -60,6 +60,7 @@ class BenchPlannerCommand : public Command {
         ->check(CLI::Range(1, 1000));
     add_model_options(app, &run_);
     add_planning_budget_option(app, &run_);
+    add_failure_cost_option(app, &run_);
     add_output_file(app, "--markdown", markdown_, "Write the table as Markdown to FILE");
   }
 
@@ -92,6 +93,7 @@ class BenchPlannerCommand : public Command {
         options.model_path = run_.model;
         options.dyn_model_path = run_.dyn_model;
         options.seed = seed;
+        parse_failure_cost(run_.failure_cost, &options.failure_cost);  // checked by CLI11
         options.skill.hfvc.solver = common.solver.empty() ? task.solver : common.solver;
         const MethodSetup setup = make_method_setup(task, options);
         if (!setup.ok()) {

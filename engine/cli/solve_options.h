@@ -38,6 +38,13 @@ inline void add_planning_budget_option(CLI::App& app, SolveRunOptions* o) {
       ->check(CLI::Range(0.01, 1e4));
 }
 
+inline void add_failure_cost_option(CLI::App& app, SolveRunOptions* o) {
+  app.add_option("--failure-cost", o->failure_cost,
+                 "What the heuristic charges for an action that may fail: reference ((1-p)*1, "
+                 "the default) or stay-put ((1-p)*(D(parent,goal)+D(parent,child)))")
+      ->check(CLI::IsMember({"reference", "stay-put"}));
+}
+
 inline void add_run_limit_options(CLI::App& app, SolveRunOptions* o) {
   add_planning_budget_option(app, o);
   app.add_option("--max-actions", o->max_actions,
@@ -48,10 +55,7 @@ inline void add_run_limit_options(CLI::App& app, SolveRunOptions* o) {
   app.add_flag("--repeat-failures", o->repeat_failures,
                "Let the planner choose again an action that was just executed from the same "
                "perceived pose without moving the object (off by default)");
-  app.add_option("--failure-cost", o->failure_cost,
-                 "What the heuristic charges for an action that may fail: reference ((1-p)*1, "
-                 "the default) or stay-put ((1-p)*(D(parent,goal)+D(parent,child)))")
-      ->check(CLI::IsMember({"reference", "stay-put"}));
+  add_failure_cost_option(app, o);
 }
 
 // The same options as `shelfplan solve` arguments (eval's workers).
