@@ -93,7 +93,7 @@ class BenchPlannerCommand : public Command {
         options.model_path = run_.model;
         options.dyn_model_path = run_.dyn_model;
         options.seed = seed;
-        parse_failure_cost(run_.failure_cost, &options.failure_cost);  // checked by CLI11
+        options.failure_cost = run_.failure_cost;
         options.skill.hfvc.solver = common.solver.empty() ? task.solver : common.solver;
         const MethodSetup setup = make_method_setup(task, options);
         if (!setup.ok()) {

@@ -51,7 +51,7 @@ class SolveCommand : public Command {
     options.max_actions = run_.max_actions > 0 ? run_.max_actions : task.planner.max_replans;
     options.time_limit_s = run_.time_limit_s;
     options.avoid_failed_attempts = !run_.repeat_failures;
-    parse_failure_cost(run_.failure_cost, &options.failure_cost);  // checked by CLI11
+    options.failure_cost = run_.failure_cost;
     options.seed = common.seed_given ? common.seed : task.seed;
     options.record_logs = !png_.empty();
     // HFVC synthesis backend: --solver, else the task's `solver`.

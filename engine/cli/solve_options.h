@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/planner/method.h"
+#include "engine/planner/planner.h"
 #include "geometry/input_error.h"
 
 namespace shelfplan::cli {
@@ -21,7 +22,7 @@ struct SolveRunOptions {
   double time_limit_s = 900;
   // --repeat-failures: no FailedAttempts memory (the reference's loop)
   bool repeat_failures = false;
-  std::string failure_cost = "reference";  // --failure-cost (PlannerOptions::failure_cost)
+  FailureCost failure_cost = FailureCost::kReference;  // --failure-cost
 };
 
 inline void add_model_options(CLI::App& app, SolveRunOptions* o) {
@@ -39,10 +40,13 @@ inline void add_planning_budget_option(CLI::App& app, SolveRunOptions* o) {
 }
 
 inline void add_failure_cost_option(CLI::App& app, SolveRunOptions* o) {
-  app.add_option("--failure-cost", o->failure_cost,
-                 "What the heuristic charges for an action that may fail: reference ((1-p)*1, "
-                 "the default) or stay-put ((1-p)*(D(parent,goal)+D(parent,child)))")
-      ->check(CLI::IsMember({"reference", "stay-put"}));
+  app.add_option_function<std::string>(
+         "--failure-cost",
+         [o](const std::string& name) { parse_failure_cost(name, &o->failure_cost); },
+         "What the heuristic charges for an action that may fail: reference ((1-p)*1, "
+         "the default) or stay-put ((1-p)*(D(parent,goal)+D(parent,child)))")
+      ->check(
+          CLI::IsMember({to_string(FailureCost::kReference), to_string(FailureCost::kStayPut)}));
 }
 
 inline void add_run_limit_options(CLI::App& app, SolveRunOptions* o) {
@@ -67,7 +71,8 @@ inline std::vector<std::string> solve_arguments(const SolveRunOptions& o) {
   if (o.max_actions > 0) args.insert(args.end(), {"--max-actions", std::to_string(o.max_actions)});
   args.insert(args.end(), {"--time-limit", std::to_string(o.time_limit_s)});
   if (o.repeat_failures) args.push_back("--repeat-failures");
-  if (o.failure_cost != "reference") args.insert(args.end(), {"--failure-cost", o.failure_cost});
+  if (o.failure_cost != FailureCost::kReference)
+    args.insert(args.end(), {"--failure-cost", to_string(o.failure_cost)});
   return args;
 }
 

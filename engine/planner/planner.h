@@ -61,8 +61,8 @@ enum class PlanStatus {
                      // to the best node (only with PlannerOptions::commit_when_depth_limited)
   kError,            // the scorer or transition model failed (message says why)
 };
-const char* to_string(
-    PlanStatus s);  // "found", "no_plan", "budget_exhausted", "depth_limited", "error"
+// "found", "no_plan", "budget_exhausted", "depth_limited", "error"
+const char* to_string(PlanStatus s);
 
 struct PlannedStep {
   Action action;

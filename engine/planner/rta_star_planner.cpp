@@ -150,6 +150,7 @@ class RtaStarPlanner : public Planner {
       return {};
     }
     const std::vector<Pose>& poses = t.poses;
+    const double parent_to_goal = problem.goal.distance(state.pose);
     std::vector<int> children;
     for (size_t i = 0; i < kept.size(); ++i) {
       if (poses_within(state.pose, poses[i], options.min_motion, options.min_rotation)) {
@@ -163,9 +164,7 @@ class RtaStarPlanner : public Planner {
       child.step = {kept[i], p[i], poses[i]};
       const double d = pose_distance(state.pose, poses[i]);
       child.g = nodes_[id].g + d;
-      const double fail = options.failure_cost == FailureCost::kStayPut
-                              ? problem.goal.distance(state.pose) + d
-                              : 1.0;
+      const double fail = options.failure_cost == FailureCost::kStayPut ? parent_to_goal + d : 1.0;
       child.h = p[i] * problem.goal.distance(poses[i]) + (1 - p[i]) * fail;
       if (id == 0) result->best_p = std::max(result->best_p, p[i]);
       children.push_back(static_cast<int>(nodes_.size()));

@@ -191,12 +191,13 @@ TEST(Planner, NoActionsIsNoPlan) {
 }
 
 // Steps of 5 cm, goal 30 cm away: the whole tree within `depth` is searched.
-PlanResult plan_whole_tree(const GridGenerator& gen, int depth) {
+PlanResult plan_whole_tree(const GridGenerator& gen, int depth, bool commit = false) {
   LabelScorer scorer;
   Fixture f(gen, scorer, make_pose({0.3, 0, 0.05}));
   PlannerOptions o;
   o.max_depth = depth;
   o.max_expansions = 100;
+  o.commit_when_depth_limited = commit;
   return f.planner->plan(f.problem, o);
 }
 
@@ -205,13 +206,7 @@ TEST(Planner, UnreachableGoalWithinDepthCommitsToTheBestNode) {
   // whole tree is expanded and nothing reaches the goal. Like real-time search the planner
   // still moves, and its first action goes towards the goal.
   GridGenerator gen(0.05, 2, false);
-  LabelScorer scorer;
-  Fixture f(gen, scorer, make_pose({0.3, 0, 0.05}));
-  PlannerOptions o;
-  o.max_depth = 2;
-  o.max_expansions = 100;
-  o.commit_when_depth_limited = true;
-  const PlanResult r = f.planner->plan(f.problem, o);
+  const PlanResult r = plan_whole_tree(gen, 2, true);
   EXPECT_EQ(r.status, PlanStatus::kDepthLimited) << r.message;
   EXPECT_EQ(r.expansions, 5);
   ASSERT_FALSE(r.steps.empty());
