@@ -25,6 +25,9 @@ struct HandCommand {
   Eigen::Matrix<double, Eigen::Dynamic, 6> T_v;  // n_v x 6
   Eigen::VectorXd eta_f;                         // N (or N m), size n_f
   Eigen::VectorXd eta_v;                         // m/s (or rad/s), size n_v
+  // Wrench the velocity-controlled directions are expected to supply (TCP frame, N and N m): the
+  // force QP's passive reaction. Fed forward by CartesianControllerOptions::reaction_feedforward.
+  Vector6d reaction = Vector6d::Zero();
   // Pure velocity control along a body twist (n_v = 6).
   static HandCommand velocity(const Vector6d& twist);
   // Hold still (zero velocity, n_v = 6).
@@ -41,6 +44,12 @@ struct CartesianControllerOptions {
   // Damp relative to the commanded velocity (D (v_e - v)) instead of D v: removes the steady
   // lag D v_e / S_v of a moving target. Off to match the reference.
   bool velocity_feedforward = false;
+  // Gain on HandCommand::reaction, added to the commanded wrench. Not in the reference's eq. (3):
+  // there the velocity directions supply their reaction through S_v alone, but at S_v = 300 N/m
+  // and max_position_lead 5 cm that is at most 15 N, less than the floor friction under a hand
+  // pressing a box with 20-30 N (top slides stalled with the target 5 cm ahead). With the
+  // reaction fed forward, S_v only corrects around it. 0 = the reference's controller.
+  double reaction_feedforward = 1.0;
   double nullspace_stiffness = 10;  // N m/rad towards the posture, projected out of the task
   double nullspace_damping = 1.0;   // N m s/rad
   // Joint-limit push-back, also in the null space: a joint within joint_limit_zone of a limit

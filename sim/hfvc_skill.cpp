@@ -34,6 +34,8 @@ HandCommand hand_command_from_hfvc(const HfvcCommand& c, const Pose& tcp_pose) {
   } else {
     h.eta_f.resize(0);
   }
+  if (c.n_v > 0 && c.reaction_v.size() == c.n_v)
+    h.reaction = Ad_inv_T * (c.T_v().transpose() * c.reaction_v);
   return h;
 }
 
@@ -214,6 +216,12 @@ Outcome execute_hfvc(World& world, const HfvcParameter& p, const SkillOptions& o
       const double ramp = std::min(1.0, (world.time() - t_start) / o.command_ramp_time);
       applied.eta_f *= ramp;
       applied.eta_v *= ramp;
+      applied.reaction *= ramp;
+    }
+    if (applied.eta_f.size() > 0 && applied.eta_f.norm() > o.max_hand_force) {
+      const double scale = o.max_hand_force / applied.eta_f.norm();
+      applied.eta_f *= scale;
+      applied.reaction *= scale;
     }
     run.cartesian().set_command(applied);
     if (!run.cartesian_step()) return done();

@@ -78,6 +78,11 @@ struct SkillOptions {
   // completed instead.
   double arrived_position = 0.01;              // m
   double arrived_rotation = 5.0 * M_PI / 180;  // rad
+  // The commanded hand force (|eta_f|, with the fed-forward reaction scaled alike) is capped here.
+  // Near the subgoal the remaining motion is tiny and the force QP asks for spikes (60 N on a
+  // bottle 2 mm from its subgoal): joint 5's torque (12 N m) clipped and a reached subgoal became
+  // a fault. A larger synthesis is a near-singular spike rather than a plan.
+  double max_hand_force = 40.0;  // N
   // After the skill.
   // Before the retreat the hand is braked to rest where it is (a hold on its current pose), at
   // most brake_time_limit: retreating from a hand still moving with the push carried its

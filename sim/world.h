@@ -39,7 +39,12 @@ struct WorldOptions {
   // Rolling and spinning friction of cylinders (m: resisting torque = coefficient * normal force).
   double cylinder_rolling_friction = 0.0005;
   double cylinder_spinning_friction = 0.002;
-  double finger_spinning_friction = 0.002;  // torsional friction of a finger pad on the object
+  // Torsional friction of a finger pad on the object (m: resisting torque = coefficient · normal
+  // force). It must match what HFVC synthesis assumes of the hand, a pad of
+  // SkillOptions::hand_patch_radius (5 mm) at the pad friction 1.0, i.e. ~0.005: at 0.002 a top
+  // slide pressing off the object's centre turned the object about the finger instead of dragging
+  // it (a lying sugar box turned 27° while the hand slid 7 cm; docs/sim.md, 2026-12-21).
+  double finger_spinning_friction = 0.005;
   double ft_cutoff_hz = 30;                 // first-order low-pass of the force-torque reading
   std::string urdf_path;                    // "" = the default Panda (sim/urdf/panda.urdf)
 };

@@ -42,7 +42,9 @@ std::string generator_json(const GenDataOptions& options);
 // (resuming a run with a newer build). 2: HFVC parameters pass the skill's start synthesis.
 // 3: pick-and-place grasps pass the skill's own entry, descent and lift planning.
 // 4: the HFVC reach check tries 4 pre-contact poses per contact, roll-major (was 10).
-inline constexpr int kGenDataBehaviour = 4;
+// 5: the HFVC controller feeds the force QP's reaction forward, caps the hand force at 40 N, and
+// the finger pads' torsional friction matches the synthesis' 5 mm patch (docs/sim.md).
+inline constexpr int kGenDataBehaviour = 5;
 
 struct ShardRange {
   uint32_t index = 0, count = 1;
