@@ -48,5 +48,28 @@ TEST(CartesianController, PushesAJointNearItsLimitBackInTheNullSpace) {
   EXPECT_LT(push_back_torque(q_mid, o).norm(), 1e-12);
 }
 
+TEST(CartesianController, FeedsTheCommandsReactionForward) {
+  // At rest on its target, a velocity command's hand wrench is the fed-forward reaction (TCP
+  // frame) and nothing else; with the gain at 0 (the reference's eq. 3) it is zero.
+  const RobotModel& m = panda_model();
+  const int tcp = m.link_index(panda::kTcpLink);
+  const Eigen::VectorXd q = panda_ready_posture();
+  const Eigen::VectorXd qd = Eigen::VectorXd::Zero(q.size());
+  HandCommand cmd = HandCommand::hold();
+  cmd.reaction << 12.0, -3.0, 0.5, 0.1, 0.0, -0.2;
+  auto wrench = [&](double gain) {
+    CartesianControllerOptions o;
+    o.reaction_feedforward = gain;
+    CartesianController c(m, Pose::Identity(), tcp, panda::kArmDofs, o);
+    c.reset(m.link_pose(Pose::Identity(), q, tcp), q);
+    c.set_command(cmd);
+    ControlInfo info;
+    c.torques(q, qd, 1e-3, &info);
+    return Vector6d(info.wrench);
+  };
+  EXPECT_LT((wrench(1.0) - cmd.reaction).norm(), 1e-9);
+  EXPECT_LT(wrench(0.0).norm(), 1e-9);
+}
+
 }  // namespace
 }  // namespace shelfplan

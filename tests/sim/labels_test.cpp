@@ -216,6 +216,23 @@ TEST(Labels, HeldOutStyleSubset) {
   }
 }
 
+TEST(Labels, ATopSlideDragsTheCanMostOfTheWay) {
+  // The 8.2 cm potted meat can dragged along its length by a top contact: with the velocity
+  // directions supplying the floor friction through stiffness alone it stalled exactly half-way
+  // (25.0 of 50 mm, not satisfied); with the force QP's reaction fed forward it ends within a
+  // few millimetres (2.8 mm measured).
+  const std::vector<LabelCase> cases = label_bench_cases();
+  const auto it = std::find_if(cases.begin(), cases.end(), [](const LabelCase& c) {
+    return c.name == "meat-top-slide-long-axis";
+  });
+  ASSERT_NE(it, cases.end());
+  const LabelCaseResult r = run_label_case(*it, SkillOptions{});
+  EXPECT_TRUE(r.outcome.preconditions_satisfied) << r.outcome.message;
+  EXPECT_TRUE(r.outcome.faults.empty()) << r.outcome.message;
+  EXPECT_LT(r.outcome.add_to_subgoal, 0.25 * r.outcome.add_start_to_subgoal)
+      << r.outcome.message;
+}
+
 TEST(Labels, ALightObjectPushedAwayByTheApproachIsInContact) {
   // The 28 g foam brick slides away under the approaching fingertip before the F/T reading
   // reaches 1 N: that used to end no_contact although the hand was pushing it.
