@@ -16,34 +16,11 @@ struct Candidate {
   double tilt = 0, roll = 0;
 };
 
-// Hand axes for a contact with outward normal n (world): straight along -n, then tilted
-// towards the inside of the shelf (+x) and downwards, then sideways (either way, so the wrist
-// can lean away from a side wall the object stands next to), up to max_tilt; four rolls each.
+// The hand axes of hfvc_hand_axes, four rolls each.
 std::vector<Candidate> candidate_axes(const Eigen::Vector3d& n, double max_tilt) {
-  const Eigen::Vector3d a = -n.normalized();
-  std::vector<std::pair<Eigen::Vector3d, double>> dirs{{a, 0.0}};
-  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(),
-                        z = Eigen::Vector3d::UnitZ();
-  // Sideways tilts only after all the others: they put the arm across the shelf, which a
-  // pose in the open middle does not need.
-  for (const std::vector<Eigen::Vector3d>& group :
-       {std::vector<Eigen::Vector3d>{-z, x}, std::vector<Eigen::Vector3d>{y, -y}}) {
-    for (const double deg : {20.0, 40.0, 60.0}) {
-      const double t = deg * M_PI / 180;  // exact: 60° must pass a 60° max_tilt
-      if (t > max_tilt + 1e-9) break;
-      for (const Eigen::Vector3d& u : group) {
-        Eigen::Vector3d w = u - u.dot(a) * a;
-        if (w.norm() < 1e-6) continue;
-        w.normalize();
-        dirs.emplace_back(std::cos(t) * a + std::sin(t) * w, t);
-      }
-    }
-  }
   std::vector<Candidate> out;
-  for (const auto& [d, t] : dirs) {
-    if (d.z() > 0.5 || d.x() < -0.5) continue;  // from below or from behind the shelf's back
-    for (int roll = 0; roll < 4; ++roll) out.push_back({d, t, roll * M_PI / 2});
-  }
+  for (const HandAxis& h : hfvc_hand_axes(n, max_tilt))
+    for (int roll = 0; roll < 4; ++roll) out.push_back({h.axis, h.tilt, roll * M_PI / 2});
   return out;
 }
 
@@ -55,6 +32,35 @@ Pose interpolate(const Pose& T0, const Pose& T1, double s) {
 }
 
 }  // namespace
+
+std::vector<HandAxis> hfvc_hand_axes(const Eigen::Vector3d& n, double max_tilt) {
+  const Eigen::Vector3d a = -n.normalized();
+  std::vector<HandAxis> dirs{{a, 0.0}};
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(),
+                        z = Eigen::Vector3d::UnitZ();
+  // Into the shelf and down at once: a side push next to a wall needs both (the single tilts
+  // put the palm on the floor or the arm on the wall; bench-labels' box-side-push, docs/sim.md).
+  // Sideways tilts only after all the others: they put the arm across the shelf, which a
+  // pose in the open middle does not need.
+  for (const std::vector<Eigen::Vector3d>& group :
+       {std::vector<Eigen::Vector3d>{-z, x}, std::vector<Eigen::Vector3d>{(x - z).normalized()},
+        std::vector<Eigen::Vector3d>{y, -y}}) {
+    for (const double deg : {20.0, 40.0, 60.0}) {
+      const double t = deg * M_PI / 180;  // exact: 60° must pass a 60° max_tilt
+      if (t > max_tilt + 1e-9) break;
+      for (const Eigen::Vector3d& u : group) {
+        Eigen::Vector3d w = u - u.dot(a) * a;
+        if (w.norm() < 1e-6) continue;
+        w.normalize();
+        dirs.push_back({std::cos(t) * a + std::sin(t) * w, t});
+      }
+    }
+  }
+  std::vector<HandAxis> out;
+  for (const HandAxis& h : dirs)
+    if (h.axis.z() <= 0.5 && h.axis.x() >= -0.5) out.push_back(h);
+  return out;
+}
 
 Eigen::Vector3d fingertip_touch_point(const Eigen::Vector3d& n, double opening) {
   // Outer corners of the two fingertips (the inner ones never go deeper along a direction).

@@ -53,6 +53,20 @@ struct HfvcApproach {
   std::vector<std::string> rejections;  // one line per rejected candidate, in order
 };
 
+// One direction the hand may approach a contact along (world, the TCP's z) and its tilt from
+// the contact's -normal.
+struct HandAxis {
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  double tilt = 0;  // rad
+};
+
+// The approach directions tried for a contact with outward normal `n` (world), in order:
+// straight along -n; tilted into the shelf (+x) or down; tilted into the shelf and down at once;
+// sideways either way (so the wrist can lean away from a side wall); 20, 40, 60 deg up to
+// `max_tilt`; never from below or from behind the shelf's back. The skill (HfvcApproachPlanner)
+// and the planner's reach check (engine/skills/reach_check.h) both use this list.
+std::vector<HandAxis> hfvc_hand_axes(const Eigen::Vector3d& n, double max_tilt);
+
 // The fingertip point (TCP frame) that first touches a surface with outward normal `n_tcp`
 // (TCP frame) when the hand approaches along -n: the deepest corner of the fingertips, or the
 // mean of the corners that tie (an edge, or the tip face's centre when the hand is square on).

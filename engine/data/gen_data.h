@@ -44,7 +44,8 @@ std::string generator_json(const GenDataOptions& options);
 // 4: the HFVC reach check tries 4 pre-contact poses per contact, roll-major (was 10).
 // 5: the HFVC controller feeds the force QP's reaction forward, caps the hand force at 40 N, and
 // the finger pads' torsional friction matches the synthesis' 5 mm patch (docs/sim.md).
-inline constexpr int kGenDataBehaviour = 5;
+// 6: the hand may also approach tilted into the shelf and down at once (sim/hfvc_approach.h).
+inline constexpr int kGenDataBehaviour = 6;
 
 struct ShardRange {
   uint32_t index = 0, count = 1;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/hfvc_approach.h"
 #include "sim/panda.h"
 #include "sim/skill_runner.h"
 
@@ -34,27 +35,11 @@ Eigen::VectorXd posture_with_fingers(double per_finger) {
 
 std::vector<Pose> precontact_hand_poses(const Eigen::Vector3d& point, const Eigen::Vector3d& n,
                                         double offset, double max_tilt) {
-  // The same candidates, in the same order, as sim/hfvc_skill.cpp's precontact_candidates.
+  // The skill's own approach directions (sim/hfvc_approach.h), in the same order.
   const Eigen::Vector3d a = -n.normalized();
-  std::vector<Eigen::Vector3d> dirs{a};
-  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(),
-                        z = Eigen::Vector3d::UnitZ();
-  for (const std::vector<Eigen::Vector3d>& group :
-       {std::vector<Eigen::Vector3d>{-z, x}, std::vector<Eigen::Vector3d>{y, -y}}) {
-    for (const double deg : {20.0, 40.0, 60.0}) {
-      const double t = deg * M_PI / 180;
-      if (t > max_tilt + 1e-9) break;
-      for (const Eigen::Vector3d& u : group) {
-        Eigen::Vector3d w = u - u.dot(a) * a;
-        if (w.norm() < 1e-6) continue;
-        w.normalize();
-        dirs.push_back(std::cos(t) * a + std::sin(t) * w);
-      }
-    }
-  }
   std::vector<Pose> out;
-  for (const Eigen::Vector3d& d : dirs) {
-    if (d.z() > 0.5 || d.x() < -0.5) continue;  // from below or from behind the shelf's back
+  for (const HandAxis& h : hfvc_hand_axes(n, max_tilt)) {
+    const Eigen::Vector3d& d = h.axis;
     for (int roll = 0; roll < 4; ++roll) {
       Pose T = Pose::Identity();
       T.linear() = frame_from_z(d, roll * M_PI / 2);
