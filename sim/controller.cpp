@@ -100,8 +100,7 @@ Eigen::VectorXd CartesianController::torques(const Eigen::VectorXd& q, const Eig
   Matrix6d Pv = Matrix6d::Zero();
   if (command_.T_v.rows() > 0) Pv = command_.T_v.transpose() * command_.T_v;
   const Vector6d v_e = command_.velocity_twist();
-  const Vector6d f_e =
-      command_.force_wrench() + options_.reaction_feedforward * command_.reaction;
+  const Vector6d f_e = command_.force_wrench() + options_.reaction_feedforward * command_.reaction;
 
   // Target: drop its offset in the force directions (no stiffness there), bound its lead.
   Vector6d e = pose_error(T, target_);

@@ -45,8 +45,8 @@ struct WorldOptions {
   // slide pressing off the object's centre turned the object about the finger instead of dragging
   // it (a lying sugar box turned 27° while the hand slid 7 cm; docs/sim.md, 2026-12-21).
   double finger_spinning_friction = 0.005;
-  double ft_cutoff_hz = 30;                 // first-order low-pass of the force-torque reading
-  std::string urdf_path;                    // "" = the default Panda (sim/urdf/panda.urdf)
+  double ft_cutoff_hz = 30;  // first-order low-pass of the force-torque reading
+  std::string urdf_path;     // "" = the default Panda (sim/urdf/panda.urdf)
 };
 
 // What to build.

@@ -5,9 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "sim/hfvc_approach.h"
 #include "sim/hfvc_skill.h"
@@ -18,6 +19,14 @@
 
 namespace shelfplan {
 namespace {
+
+// A case of the label bench by name (nullptr when there is none).
+const LabelCase* find_label_case(const std::string& name) {
+  static const std::vector<LabelCase> cases = label_bench_cases();
+  for (const LabelCase& c : cases)
+    if (c.name == name) return &c;
+  return nullptr;
+}
 
 Outcome labelled(const Pose& start, const Pose& subgoal, const Pose& reached) {
   Outcome o;
@@ -103,11 +112,8 @@ TEST(Labels, TheFingertipTouchPointIsTheDeepestCornerOrEdge) {
 
 TEST(Labels, TheTouchingPointLandsOnTheParametersPointWhenTheHandIsTilted) {
   // The gelatin top slide along the left wall (label bench): the hand leans 60 deg sideways.
-  const std::vector<LabelCase> cases = label_bench_cases();
-  const auto it = std::find_if(cases.begin(), cases.end(), [](const LabelCase& c) {
-    return c.name == "gelatin-top-slide-along-wall";
-  });
-  ASSERT_NE(it, cases.end());
+  const LabelCase* it = find_label_case("gelatin-top-slide-along-wall");
+  ASSERT_NE(it, nullptr);
   World world(it->spec, it->world);
   const HfvcApproach a = plan_hfvc_approach(planning_scene(world), it->parameter, SkillOptions{});
   std::string why;
@@ -137,11 +143,8 @@ TEST(Labels, ASlideWhoseForceTakesOneSecondIsNotStoppedEarly) {
   // The same top slide with its command ramped over 1 s: the object cannot move before the
   // press has built up. The old rule (0.3 s grace, then 0.1 s without progress) ended it
   // unmoved; the stall rule now counts only from the established force.
-  const std::vector<LabelCase> cases = label_bench_cases();
-  const auto it = std::find_if(cases.begin(), cases.end(), [](const LabelCase& c) {
-    return c.name == "gelatin-top-slide-along-wall";
-  });
-  ASSERT_NE(it, cases.end());
+  const LabelCase* it = find_label_case("gelatin-top-slide-along-wall");
+  ASSERT_NE(it, nullptr);
   SkillOptions o;
   o.command_ramp_time = 1.0;
   World world(it->spec, it->world);
@@ -158,11 +161,8 @@ TEST(Labels, ASlideWhoseForceTakesOneSecondIsNotStoppedEarly) {
 }
 
 TEST(Labels, ANoApproachOrAFailedSynthesisCostsMilliseconds) {
-  const std::vector<LabelCase> cases = label_bench_cases();
-  const auto it = std::find_if(cases.begin(), cases.end(), [](const LabelCase& c) {
-    return c.name == "box-pull-with-a-push-contact";
-  });
-  ASSERT_NE(it, cases.end());
+  const LabelCase* it = find_label_case("box-pull-with-a-push-contact");
+  ASSERT_NE(it, nullptr);
   World world(it->spec, it->world);
   const Outcome out = execute_hfvc(world, it->parameter, SkillOptions{});
   EXPECT_FALSE(out.preconditions_satisfied);
@@ -221,25 +221,19 @@ TEST(Labels, ATopSlideDragsTheCanMostOfTheWay) {
   // directions supplying the floor friction through stiffness alone it stalled exactly half-way
   // (25.0 of 50 mm, not satisfied); with the force QP's reaction fed forward it ends within a
   // few millimetres (2.8 mm measured).
-  const std::vector<LabelCase> cases = label_bench_cases();
-  const auto it = std::find_if(cases.begin(), cases.end(), [](const LabelCase& c) {
-    return c.name == "meat-top-slide-long-axis";
-  });
-  ASSERT_NE(it, cases.end());
+  const LabelCase* it = find_label_case("meat-top-slide-long-axis");
+  ASSERT_NE(it, nullptr);
   const LabelCaseResult r = run_label_case(*it, SkillOptions{});
   EXPECT_TRUE(r.outcome.preconditions_satisfied) << r.outcome.message;
   EXPECT_TRUE(r.outcome.faults.empty()) << r.outcome.message;
-  EXPECT_LT(r.outcome.add_to_subgoal, 0.25 * r.outcome.add_start_to_subgoal)
-      << r.outcome.message;
+  EXPECT_LT(r.outcome.add_to_subgoal, 0.25 * r.outcome.add_start_to_subgoal) << r.outcome.message;
 }
 
 TEST(Labels, ALightObjectPushedAwayByTheApproachIsInContact) {
   // The 28 g foam brick slides away under the approaching fingertip before the F/T reading
   // reaches 1 N: that used to end no_contact although the hand was pushing it.
-  const std::vector<LabelCase> cases = label_bench_cases();
-  const auto it = std::find_if(cases.begin(), cases.end(),
-                               [](const LabelCase& c) { return c.name == "brick-front-push"; });
-  ASSERT_NE(it, cases.end());
+  const LabelCase* it = find_label_case("brick-front-push");
+  ASSERT_NE(it, nullptr);
   const LabelCaseResult r = run_label_case(*it, SkillOptions{});
   EXPECT_NE(r.outcome.status, ExecutionStatus::kNoContact) << r.outcome.message;
   EXPECT_GE(r.outcome.contact_time_s, 0) << r.outcome.message;
