@@ -99,7 +99,7 @@ nlohmann::json aggregate(const std::vector<EvalRun>& runs,
                          const std::vector<std::string>& methods) {
   nlohmann::json out = nlohmann::json::object();
   for (const std::string& m : methods) {
-    std::vector<double> times, lengths;
+    std::vector<double> times, lengths, refused;
     int tasks = 0, successes = 0, errors = 0;
     std::map<std::string, std::pair<int, int>> scen;  // tag -> (tasks, successes)
     for (const EvalRun& r : runs) {
@@ -125,6 +125,7 @@ nlohmann::json aggregate(const std::vector<EvalRun>& runs,
       successes += success;
       times.push_back(rec["plan_time_s"].get<double>());
       lengths.push_back(rec["plan_length"].get<double>());
+      refused.push_back(rec.value("unexecuted_attempts", 0.0));  // older records lack it
       for (const std::string& t : r.tags) {
         scen[t].first += 1;
         scen[t].second += success;
@@ -143,6 +144,7 @@ nlohmann::json aggregate(const std::vector<EvalRun>& runs,
               {"plan_time_sd_s", sd(times)},
               {"plan_length_mean", mean(lengths)},
               {"plan_length_sd", sd(lengths)},
+              {"unexecuted_attempts_mean", mean(refused)},
               {"by_scenario", by}};
   }
   return out;

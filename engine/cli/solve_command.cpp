@@ -50,6 +50,7 @@ class SolveCommand : public Command {
     options.dyn_model_path = run_.dyn_model;
     options.max_actions = run_.max_actions > 0 ? run_.max_actions : task.planner.max_replans;
     options.time_limit_s = run_.time_limit_s;
+    options.max_unexecuted = run_.max_unexecuted;
     options.avoid_failed_attempts = !run_.repeat_failures;
     options.failure_cost = run_.failure_cost;
     options.seed = common.seed_given ? common.seed : task.seed;

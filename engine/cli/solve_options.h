@@ -20,6 +20,7 @@ struct SolveRunOptions {
   double budget_s = 0;    // --budget: planning budget per call (0 = the task's)
   int max_actions = 0;    // --max-actions (0 = the task's max_replans)
   double time_limit_s = 900;
+  int max_unexecuted = 10;  // --max-unexecuted (SolveOptions::max_unexecuted)
   // --repeat-failures: no FailedAttempts memory (the reference's loop)
   bool repeat_failures = false;
   FailureCost failure_cost = FailureCost::kReference;  // --failure-cost
@@ -56,6 +57,11 @@ inline void add_run_limit_options(CLI::App& app, SolveRunOptions* o) {
       ->check(CLI::Range(1, 100));
   app.add_option("--time-limit", o->time_limit_s, "Wall-clock limit of one run (s)")
       ->check(CLI::Range(1.0, 1e6));
+  app.add_option("--max-unexecuted", o->max_unexecuted,
+                 "Attempts the skills may refuse before the arm moves (no approach, HFVC "
+                 "synthesis failing at the start) per run; they do not count as executed "
+                 "actions. 0 counts them as actions (default: 10)")
+      ->check(CLI::Range(0, 1000));
   app.add_flag("--repeat-failures", o->repeat_failures,
                "Let the planner choose again an action that was just executed from the same "
                "perceived pose without moving the object (off by default)");
@@ -70,6 +76,7 @@ inline std::vector<std::string> solve_arguments(const SolveRunOptions& o) {
   if (o.budget_s > 0) args.insert(args.end(), {"--budget", std::to_string(o.budget_s)});
   if (o.max_actions > 0) args.insert(args.end(), {"--max-actions", std::to_string(o.max_actions)});
   args.insert(args.end(), {"--time-limit", std::to_string(o.time_limit_s)});
+  args.insert(args.end(), {"--max-unexecuted", std::to_string(o.max_unexecuted)});
   if (o.repeat_failures) args.push_back("--repeat-failures");
   if (o.failure_cost != FailureCost::kReference)
     args.insert(args.end(), {"--failure-cost", to_string(o.failure_cost)});

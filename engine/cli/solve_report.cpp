@@ -52,18 +52,21 @@ void print_solve_summary(const TaskProblem& task, const SolveResult& r) {
   (void)task;
   int k = 0;
   for (const ActionRecord& a : r.actions) {
-    std::printf("action %d  %-10s %-18s p=%.2f  %-11s %s  reached %s\n", ++k,
+    std::printf("action %d  %-10s %-18s p=%.2f  %-11s %s  reached %s%s\n", ++k,
                 to_string(a.action.kind), to_string(a.action.type), a.p,
                 to_string(a.outcome.status),
                 a.outcome.preconditions_satisfied ? "preconditions ok " : "preconditions NOT",
-                format_pose(a.outcome.reached_pose).c_str());
+                format_pose(a.outcome.reached_pose).c_str(),
+                a.executed() ? "" : "  (refused before moving)");
   }
   std::printf("\nresult    %s: %s\n", r.success ? "solved" : "not solved", r.message.c_str());
   std::printf("final     %s\n", format_pose(r.final_pose).c_str());
   std::printf("error     %.1f mm, %.1f deg (symmetry-aware)\n", 1e3 * r.final_error.position,
               r.final_error.rotation * kDeg);
-  std::printf("actions   %d executed, %zu planning calls, plan time %.2f s, total %.1f s\n",
-              r.plan_length, r.plans.size(), r.plan_time_s, r.total_time_s);
+  std::printf(
+      "actions   %d executed, %d refused before moving, %zu planning calls, plan time %.2f s, "
+      "total %.1f s\n",
+      r.plan_length, r.unexecuted, r.plans.size(), r.plan_time_s, r.total_time_s);
 }
 
 nlohmann::json solve_json(const TaskProblem& task, const std::string& method,
@@ -89,6 +92,7 @@ nlohmann::json solve_json(const TaskProblem& task, const std::string& method,
                        {"type", to_string(a.action.type)},
                        {"predicted_p", a.p},
                        {"outcome", to_string(a.outcome.status)},
+                       {"executed", a.executed()},
                        {"preconditions_satisfied", a.outcome.preconditions_satisfied},
                        {"faults", faults_json(a.outcome)},
                        {"message", a.outcome.message},
@@ -110,6 +114,7 @@ nlohmann::json solve_json(const TaskProblem& task, const std::string& method,
       {"plan_time_s", r.plan_time_s},
       {"total_time_s", r.total_time_s},
       {"plan_length", r.plan_length},
+      {"unexecuted_attempts", r.unexecuted},
       {"final_error",
        {{"position_m", r.final_error.position}, {"rotation_deg", r.final_error.rotation * kDeg}}},
       {"goal_tolerance",

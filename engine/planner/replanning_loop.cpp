@@ -127,6 +127,11 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
       result.message = "action limit of " + std::to_string(options.max_actions) + " reached";
       break;
     }
+    if (options.max_unexecuted > 0 && result.unexecuted >= options.max_unexecuted) {
+      result.message = "limit of " + std::to_string(options.max_unexecuted) +
+                       " actions the skills refused (no approach, synthesis) reached";
+      break;
+    }
     if (seconds_since(t0) > options.time_limit_s) {
       result.message = fmt("time limit of %.0f s reached", options.time_limit_s);
       break;
@@ -203,8 +208,11 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
           (rec.outcome.preconditions_satisfied ? ", preconditions satisfied"
                                                : ", preconditions not satisfied") +
           fmt("; to goal %.1f mm, %.1f deg", 1e3 * e.position, e.rotation * 180 / M_PI));
+      if (rec.executed() || options.max_unexecuted <= 0)
+        ++result.plan_length;
+      else
+        ++result.unexecuted;
       result.actions.push_back(std::move(rec));
-      ++result.plan_length;
     }
   }
   result.final_pose = world.object_pose();

@@ -23,6 +23,11 @@ struct SolveOptions {
   std::string model_path;      // learned scorer (empty: the shipped model)
   std::string dyn_model_path;  // method dyn, scorer and transition (empty: models/hfvc_dyn.spm)
   int max_actions = 10;        // executed actions before giving up
+  // Attempts the skill refused before the simulator ran a step (no approach, HFVC synthesis
+  // failing at the start pose): the arm never moved, so they are not executed actions and do
+  // not count against max_actions; this caps them separately (0 = count them as actions, the
+  // loop before 2026-12-21).
+  int max_unexecuted = 10;
   double time_limit_s = 900;   // wall clock for the whole loop (checked between actions)
   double softmax_temperature = 0.1;
   FailureCost failure_cost = FailureCost::kReference;  // PlannerOptions::failure_cost
@@ -42,6 +47,9 @@ struct ActionRecord {
   Pose before = Pose::Identity();  // ground truth before and after
   Outcome outcome;
   ExecutionLog log;  // only with record_logs
+  // The skill ran in the simulator: false when it refused before the first step (no approach
+  // found, HFVC synthesis failing at the start pose), so nothing moved.
+  bool executed() const { return outcome.steps > 0; }
 };
 
 struct PlanRecord {
@@ -65,7 +73,8 @@ struct SolveResult {
   bool success = false;
   double plan_time_s = 0;   // all planning calls
   double total_time_s = 0;  // wall clock of the whole loop
-  int plan_length = 0;      // actions executed
+  int plan_length = 0;      // actions executed (the simulator ran; see executed())
+  int unexecuted = 0;       // attempts refused before the arm moved (SolveOptions::max_unexecuted)
   PoseError final_error;    // ground truth vs goal, symmetry-aware
   Pose final_pose = Pose::Identity();
   std::vector<PlanRecord> plans;
