@@ -74,6 +74,46 @@ class PoseCost : public ceres::CostFunction {
   IkOptions o_;
 };
 
+// Gives up on a start that is stuck in a local minimum away from the target: the pose error is
+// still above IkOptions::stall_far_factor x the tolerance and has fallen by less than
+// stall_min_decrease over the last stall_iterations iterations. Such starts are most of the
+// unreachable ones and otherwise crawl to max_iterations; starts that converge never trigger it.
+class StallGuard : public ceres::IterationCallback {
+ public:
+  StallGuard(const RobotModel& model, const Pose& base, int link, const Pose& target,
+             const Eigen::VectorXd& full, const std::vector<double>& x, const IkOptions& o)
+      : model_(model), base_(base), link_(link), target_(target), full_(full), x_(x), o_(o) {}
+
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+    Eigen::VectorXd q = full_;
+    for (int i = 0; i < o_.num_dofs; ++i) q[i] = x_[static_cast<size_t>(i)];
+    const Pose T = model_.link_pose(base_, q, link_);
+    const double pe = (T.translation() - target_.translation()).norm();
+    const double re = Eigen::AngleAxisd(target_.linear().transpose() * T.linear()).angle();
+    // One number comparable across position and rotation, in units of their tolerances.
+    const double e = std::max(pe / o_.position_tolerance, re / o_.rotation_tolerance);
+    history_.push_back(e);
+    const size_t k = static_cast<size_t>(o_.stall_iterations);
+    if (e <= o_.stall_far_factor || history_.size() <= k) return ceres::SOLVER_CONTINUE;
+    const double before = history_[history_.size() - 1 - k];
+    if (before - e >= o_.stall_min_decrease * before) return ceres::SOLVER_CONTINUE;
+    stalled_ = true;
+    return ceres::SOLVER_ABORT;
+  }
+  bool stalled() const { return stalled_; }
+
+ private:
+  const RobotModel& model_;
+  Pose base_;
+  int link_;
+  Pose target_;
+  const Eigen::VectorXd& full_;
+  const std::vector<double>& x_;
+  IkOptions o_;
+  std::vector<double> history_;
+  bool stalled_ = false;
+};
+
 // Damped least squares from q (in place). True when within tolerance.
 bool local_ik(const RobotModel& model, const Pose& base, int link, const Pose& target,
               const IkOptions& o, Eigen::VectorXd* q, double* pe, double* re) {
@@ -147,7 +187,9 @@ IkResult solve_ik(const RobotModel& model, const Pose& base, int link, const Pos
     tried.push_back(x);
     // Two passes: with the posture term (picks the solution near the posture), then without
     // it, so the posture never trades against the pose error.
+    bool stalled = false;
     for (const double wp : {o.posture_weight, 0.0}) {
+      if (stalled) break;  // the posture-free pass would start from the same local minimum
       IkOptions pass = o;
       pass.posture_weight = wp;
       ceres::Problem problem;
@@ -165,8 +207,16 @@ IkResult solve_ik(const RobotModel& model, const Pose& base, int link, const Pos
       so.parameter_tolerance = 1e-12;
       so.num_threads = 1;
       so.logging_type = ceres::SILENT;
+      StallGuard guard(model, base, link, target, seed, x, o);
+      if (o.abandon_stalled_starts) {
+        so.update_state_every_iteration = true;
+        so.callbacks.push_back(&guard);
+      }
       ceres::Solver::Summary summary;
       ceres::Solve(so, &problem, &summary);
+      stalled = guard.stalled();
+      best.iterations += static_cast<int>(summary.iterations.size());
+      best.stalled += stalled;
     }
     Eigen::VectorXd q = seed;
     for (int i = 0; i < n; ++i) q[i] = x[static_cast<size_t>(i)];

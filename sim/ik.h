@@ -24,6 +24,14 @@ struct IkOptions {
   int seeds = 12;
   uint64_t random_seed = 1;
   int max_iterations = 60;
+  // Give up on a start stuck in a local minimum away from the target (sim/ik.cpp StallGuard):
+  // its pose error, in units of the tolerances, still above stall_far_factor and fallen by less
+  // than stall_min_decrease (a fraction) over the last stall_iterations iterations. Starts that
+  // converge never trigger it; false = every start runs to Ceres' own convergence.
+  bool abandon_stalled_starts = false;
+  double stall_far_factor = 20;
+  int stall_iterations = 10;
+  double stall_min_decrease = 0.02;
   // Try a few damped least-squares steps from the seed first (joint limits clamped), and take
   // that solution when it converges and is accepted: for the waypoints of a straight line,
   // which start next to their solution, this costs ~10 us against ~0.2 ms per Ceres solve.
@@ -38,6 +46,8 @@ struct IkResult {
   Eigen::VectorXd q;  // full configuration (unmoved joints copied from the seed)
   double position_error = 0, rotation_error = 0;
   int seeds_tried = 0;  // starts actually solved from (repeats skipped)
+  int iterations = 0;   // Ceres iterations over every start and pass (the work done)
+  int stalled = 0;      // starts given up as stuck (IkOptions::abandon_stalled_starts)
   std::string message;
   bool ok() const { return status == IkStatus::kSolved; }
 };

@@ -45,7 +45,9 @@ std::string generator_json(const GenDataOptions& options);
 // 5: the HFVC controller feeds the force QP's reaction forward, caps the hand force at 40 N, and
 // the finger pads' torsional friction matches the synthesis' 5 mm patch (docs/sim.md).
 // 6: the hand may also approach tilted into the shelf and down at once (sim/hfvc_approach.h).
-inline constexpr int kGenDataBehaviour = 6;
+// 7: the reach check gives up IK starts stuck away from the target (a few contacts of ~1 in 10
+// scenes change: ReachOptions::abandon_stalled_ik_starts).
+inline constexpr int kGenDataBehaviour = 7;
 
 struct ShardRange {
   uint32_t index = 0, count = 1;

@@ -93,6 +93,7 @@ ReachChecker::ReachChecker(const SkillContext& context, const ReachOptions& reac
   checker_ = std::make_unique<CollisionChecker>(*model_, context.robot_base, context.shelf, spec,
                                                 context.object_pose);
   ik_.seeds = reach.ik_seeds;
+  ik_.abandon_stalled_starts = reach.abandon_stalled_ik_starts;
   ik_.random_seed = 1;
   // Joint 2's axis passes through link 2's origin; from there to link 7's origin the arm is at
   // most as long as the sum of the joint offsets in between.

@@ -124,6 +124,11 @@ struct ReachOptions {
   // IK per hand pose: Ceres, few seeds (a reachable pose is found by the seed or the posture
   // almost always; unreachable ones cost every seed).
   int ik_seeds = 3;
+  // Give up IK starts stuck away from the target (IkOptions::abandon_stalled_starts): a third
+  // of the starts here never reach and otherwise crawl to Ceres' iteration limit, most of the
+  // planner's time (docs/planning.md, plan time). Not the skills' own IK, which keeps every
+  // start.
+  bool abandon_stalled_ik_starts = true;
   // Hand poses (axis tilts x rolls) tried by IK per contact, roll 0 of every axis first
   // (reach_check.cpp, ik_order). 4 instead of 10 since 2026-12-21: docs/planning.md.
   int max_ik_poses = 4;

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <random>
+
 #include "sim/panda.h"
 
 namespace shelfplan {
@@ -70,6 +73,51 @@ TEST(Ik, SkippingTheRepeatKeepsTheRandomStarts) {
   EXPECT_EQ(skipped.seeds_tried + 1, tried.seeds_tried);
   EXPECT_LT((skipped.q - tried.q).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_TRUE(other_branch(skipped.q));
+}
+
+TEST(Ik, AbandoningStalledStartsKeepsTheSolutionsAndSavesTheCrawl) {
+  // Unreachable: every start crawls to max_iterations unless the stuck ones are given up.
+  const IkCase c;
+  IkOptions full;
+  full.seeds = 3;
+  IkOptions guarded = full;
+  guarded.abandon_stalled_starts = true;
+  Eigen::VectorXd other = c.posture;
+  other[0] += 0.3;
+  const IkResult slow =
+      solve_ik(c.model, Pose::Identity(), c.tcp, c.unreachable(), other, c.posture, full);
+  const IkResult fast =
+      solve_ik(c.model, Pose::Identity(), c.tcp, c.unreachable(), other, c.posture, guarded);
+  EXPECT_EQ(slow.status, IkStatus::kNotReached);
+  EXPECT_EQ(fast.status, IkStatus::kNotReached);
+  EXPECT_EQ(fast.stalled, 3);
+  EXPECT_LT(2 * fast.iterations, slow.iterations);
+
+  // Reachable targets (the TCP at random configurations, from the posture): the guard never
+  // gives up a start that would have converged, so the same targets are solved, to tolerance.
+  std::mt19937_64 rng(7);
+  const Eigen::VectorXd lo = c.model.lower_limits(), hi = c.model.upper_limits();
+  int solved_full = 0, solved_guarded = 0, both = 0;
+  for (int k = 0; k < 40; ++k) {
+    Eigen::VectorXd q = c.posture;
+    for (int i = 0; i < 7; ++i)
+      q[i] = std::uniform_real_distribution<double>(lo[i] + 0.1, hi[i] - 0.1)(rng);
+    const Pose target = c.model.link_pose(Pose::Identity(), q, c.tcp);
+    const IkResult a = solve_ik(c.model, Pose::Identity(), c.tcp, target, c.posture, c.posture, full);
+    const IkResult b =
+        solve_ik(c.model, Pose::Identity(), c.tcp, target, c.posture, c.posture, guarded);
+    solved_full += a.ok();
+    solved_guarded += b.ok();
+    both += a.ok() && b.ok();
+    if (b.ok()) {
+      EXPECT_LE(b.position_error, guarded.position_tolerance);
+      EXPECT_LE(b.rotation_error, guarded.rotation_tolerance);
+    }
+  }
+  std::printf("reachable targets solved: %d of 40 in full, %d guarded, %d both\n", solved_full,
+              solved_guarded, both);
+  EXPECT_GE(solved_full, 25);
+  EXPECT_EQ(both, solved_full);
 }
 
 }  // namespace
