@@ -130,6 +130,8 @@ struct SkillOptions {
   // pose-estimate error the skill acts on (perception ~0.4 mm median, several mm at worst, and
   // the object's own wobble under the hand), so modes flipped between syntheses; 3 mm here.
   static constexpr double kSkillModeTolerance = 0.003;  // m
+  // Exact balance (HfvcOptions::accept_elastic_slack 0): accepting the closest forces within 5 %
+  // of the object's weight was measured and lost 3 of 16 solved tasks (docs/sim.md).
   static HfvcOptions fast_hfvc_options() {
     HfvcOptions h;
     h.solver = "shelfplan-gi";

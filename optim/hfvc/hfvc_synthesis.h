@@ -52,6 +52,12 @@ struct HfvcOptions {
   double min_progress = 0.05;
   double check_tolerance = 1e-6;          // diagnostics bound for an ok command
   double infeasibility_tolerance = 1e-5;  // elastic slack (N, N·m) above this: infeasible_force
+  // When no forces balance the object exactly, accept the elastic QP's closest forces as the
+  // command if they leave at most this fraction of the object's weight unmet (the elastic
+  // slack, N or N·m, against m·g): the rest is a small acceleration of the object, the
+  // quasi-dynamic allowance of the reference's synthesis. The command is then ok, and
+  // diagnostics.elastic_slack and wrench_residual say how much. 0 = exact balance only.
+  double accept_elastic_slack = 0;
   double gravity = 9.81;                  // m/s², along −z of the world
   std::string solver;                     // "" = the default (ipopt); "auto"; or a name
   SolverOptions solver_options = default_solver_options();

@@ -204,6 +204,31 @@ void run_expectation(const std::string& name, const Expectation& ex, HfvcProblem
   if (ex.check) ex.check(c, f);
 }
 
+TEST(HfvcCanonical, AcceptsTheClosestForcesOnlyWithinTheAllowedImbalance) {
+  // box_drag_low_friction has no balancing forces; the elastic QP measures by how much.
+  HfvcProblemFile f = load_hfvc_problem(problem_path("box_drag_low_friction"));
+  const HfvcCommand strict = synthesize_hfvc(f.problem, f.options);
+  ASSERT_EQ(strict.status, HfvcStatus::kInfeasibleForce) << strict.message;
+  const double slack = strict.diagnostics.elastic_slack;
+  const double weight = f.problem.mass * f.options.gravity;
+  ASSERT_GT(slack, 1e-3);
+
+  f.options.accept_elastic_slack = 0.99 * slack / weight;
+  EXPECT_EQ(synthesize_hfvc(f.problem, f.options).status, HfvcStatus::kInfeasibleForce);
+
+  f.options.accept_elastic_slack = 1.01 * slack / weight;
+  const HfvcCommand loose = synthesize_hfvc(f.problem, f.options);
+  ASSERT_EQ(loose.status, HfvcStatus::kOk) << loose.message;
+  EXPECT_NE(loose.message.find("elastic"), std::string::npos) << loose.message;
+  EXPECT_NEAR(loose.diagnostics.elastic_slack, slack, 1e-6 + 1e-3 * slack);
+  // The imbalance is the one measured, and everything else is physical: cones, hand, motion.
+  EXPECT_LE(loose.diagnostics.wrench_residual, slack * (1 + 1e-3) + 1e-6);
+  EXPECT_LE(loose.diagnostics.max_cone_violation, f.options.check_tolerance);
+  EXPECT_LE(loose.diagnostics.hand_residual, f.options.check_tolerance);
+  EXPECT_LE(loose.diagnostics.velocity_residual, f.options.check_tolerance);
+  EXPECT_EQ(loose.eta_f.size(), loose.n_f);
+}
+
 TEST(HfvcCanonical, AtLeastTwelveProblemsWithExpectations) {
   int files = 0;
   for (const auto& e :
