@@ -28,7 +28,7 @@ struct SolveOptions {
   // not count against max_actions; this caps them separately (0 = count them as actions, the
   // loop before 2026-12-21).
   int max_unexecuted = 10;
-  double time_limit_s = 900;   // wall clock for the whole loop (checked between actions)
+  double time_limit_s = 900;  // wall clock for the whole loop (checked between actions)
   double softmax_temperature = 0.1;
   FailureCost failure_cost = FailureCost::kReference;  // PlannerOptions::failure_cost
   uint64_t seed = 0;

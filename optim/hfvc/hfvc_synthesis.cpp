@@ -354,10 +354,9 @@ HfvcCommand HfvcSynthesizer::synthesize_step(const Pose& current) {
                          diag.max_cone_violation <= tol;
       if (cones) {
         fill_forces(esol);
-        return finish(HfvcStatus::kOk, "ok: " + mode_summary(state) +
-                                           ", n_f = " + std::to_string(cmd.n_f) +
-                                           fmt(", balance within %.3g N or N·m (elastic)",
-                                               esol.max_slack));
+        return finish(HfvcStatus::kOk,
+                      "ok: " + mode_summary(state) + ", n_f = " + std::to_string(cmd.n_f) +
+                          fmt(", balance within %.3g N or N·m (elastic)", esol.max_slack));
       }
     }
     if (esol.max_slack > o.infeasibility_tolerance) {

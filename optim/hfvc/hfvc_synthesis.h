@@ -58,8 +58,8 @@ struct HfvcOptions {
   // quasi-dynamic allowance of the reference's synthesis. The command is then ok, and
   // diagnostics.elastic_slack and wrench_residual say how much. 0 = exact balance only.
   double accept_elastic_slack = 0;
-  double gravity = 9.81;                  // m/s², along −z of the world
-  std::string solver;                     // "" = the default (ipopt); "auto"; or a name
+  double gravity = 9.81;  // m/s², along −z of the world
+  std::string solver;     // "" = the default (ipopt); "auto"; or a name
   SolverOptions solver_options = default_solver_options();
   bool keep_qps = false;  // copy the velocity and force QPs into the command (for export)
 

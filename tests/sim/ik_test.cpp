@@ -103,7 +103,8 @@ TEST(Ik, AbandoningStalledStartsKeepsTheSolutionsAndSavesTheCrawl) {
     for (int i = 0; i < 7; ++i)
       q[i] = std::uniform_real_distribution<double>(lo[i] + 0.1, hi[i] - 0.1)(rng);
     const Pose target = c.model.link_pose(Pose::Identity(), q, c.tcp);
-    const IkResult a = solve_ik(c.model, Pose::Identity(), c.tcp, target, c.posture, c.posture, full);
+    const IkResult a =
+        solve_ik(c.model, Pose::Identity(), c.tcp, target, c.posture, c.posture, full);
     const IkResult b =
         solve_ik(c.model, Pose::Identity(), c.tcp, target, c.posture, c.posture, guarded);
     solved_full += a.ok();
