@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <random>
+#include <utility>
 
 namespace shelfplan {
 
@@ -74,6 +75,14 @@ class PoseCost : public ceres::CostFunction {
   IkOptions o_;
 };
 
+// Position (m) and rotation (rad) error of `link` at q against `target`.
+std::pair<double, double> pose_errors(const RobotModel& model, const Pose& base,
+                                      const Eigen::VectorXd& q, int link, const Pose& target) {
+  const Pose T = model.link_pose(base, q, link);
+  return {(T.translation() - target.translation()).norm(),
+          Eigen::AngleAxisd(target.linear().transpose() * T.linear()).angle()};
+}
+
 // Gives up on a start that is stuck in a local minimum away from the target: the pose error is
 // still above IkOptions::stall_far_factor x the tolerance and has fallen by less than
 // stall_min_decrease over the last stall_iterations iterations. Such starts are most of the
@@ -87,9 +96,7 @@ class StallGuard : public ceres::IterationCallback {
   ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
     Eigen::VectorXd q = full_;
     for (int i = 0; i < o_.num_dofs; ++i) q[i] = x_[static_cast<size_t>(i)];
-    const Pose T = model_.link_pose(base_, q, link_);
-    const double pe = (T.translation() - target_.translation()).norm();
-    const double re = Eigen::AngleAxisd(target_.linear().transpose() * T.linear()).angle();
+    const auto [pe, re] = pose_errors(model_, base_, q, link_, target_);
     // One number comparable across position and rotation, in units of their tolerances.
     const double e = std::max(pe / o_.position_tolerance, re / o_.rotation_tolerance);
     history_.push_back(e);
@@ -220,9 +227,7 @@ IkResult solve_ik(const RobotModel& model, const Pose& base, int link, const Pos
     }
     Eigen::VectorXd q = seed;
     for (int i = 0; i < n; ++i) q[i] = x[static_cast<size_t>(i)];
-    const Pose T = model.link_pose(base, q, link);
-    const double pe = (T.translation() - target.translation()).norm();
-    const double re = Eigen::AngleAxisd(target.linear().transpose() * T.linear()).angle();
+    const auto [pe, re] = pose_errors(model, base, q, link, target);
     best.seeds_tried = static_cast<int>(tried.size());
     const bool reached = pe <= o.position_tolerance && re <= o.rotation_tolerance;
     if (reached) {

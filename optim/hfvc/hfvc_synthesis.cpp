@@ -347,21 +347,16 @@ HfvcCommand HfvcSynthesizer::synthesize_step(const Pose& current) {
   if (eres.ok() && eres.x.size() == elayout.num_variables) {
     const ForceSolution esol = decode_force_solution(fp, elayout, eres.x);
     diag.elastic_slack = esol.max_slack;
-    const double acceptable = o.accept_elastic_slack * problem_.mass * o.gravity;
-    if (esol.max_slack > o.infeasibility_tolerance && esol.max_slack <= acceptable) {
-      evaluate(esol);
-      const bool cones = diag.velocity_residual <= tol && diag.hand_residual <= tol &&
-                         diag.max_cone_violation <= tol;
-      if (cones) {
-        fill_forces(esol);
-        return finish(HfvcStatus::kOk,
-                      "ok: " + mode_summary(state) + ", n_f = " + std::to_string(cmd.n_f) +
-                          fmt(", balance within %.3g N or N·m (elastic)", esol.max_slack));
-      }
-    }
     if (esol.max_slack > o.infeasibility_tolerance) {
       evaluate(esol);
       fill_forces(esol);
+      // Within the allowed imbalance, with cones, hand and motion rows exact: a command.
+      const bool exact_rest = diag.velocity_residual <= tol && diag.hand_residual <= tol &&
+                              diag.max_cone_violation <= tol;
+      if (exact_rest && esol.max_slack <= o.accept_elastic_slack * problem_.mass * o.gravity)
+        return finish(HfvcStatus::kOk,
+                      "ok: " + mode_summary(state) + ", n_f = " + std::to_string(cmd.n_f) +
+                          fmt(", balance within %.3g N or N·m (elastic)", esol.max_slack));
       return finish(HfvcStatus::kInfeasibleForce,
                     "no contact forces balance the object in this mode (" + mode_summary(state) +
                         "): the closest forces leave " +
