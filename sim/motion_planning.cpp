@@ -118,6 +118,7 @@ std::optional<ApproachPlan> plan_tcp_approach(const PlanningScene& scene,
     local.seeds = 2;
     local.local_first = true;
     bool ok = true;
+    const double short_entry_x = front - o.min_entry_clearance;
     for (int k = steps - 1; k >= 0 && ok; --k) {
       Pose T = goal;
       T.translation() =
@@ -125,8 +126,14 @@ std::optional<ApproachPlan> plan_tcp_approach(const PlanningScene& scene,
       const IkResult r =
           solve_ik(m, scene.robot_base, tcp, T, line.back(), line.back(), local, free);
       if (!r.ok() || (r.q - line.back()).cwiseAbs().maxCoeff() > 0.3) {
+        // Outside the opening already: start the line at the last reached waypoint.
+        if (line.size() > 1 &&
+            m.link_pose(scene.robot_base, line.back(), tcp).translation().x() <= short_entry_x)
+          break;
         ok = false;
-        last = "straight entry blocked or discontinuous";
+        last = std::string("straight entry ") + (r.ok() ? "jumps IK branch" : "blocked") + " " +
+               std::to_string(steps - k) + " cm back from the goal" +
+               (r.ok() ? "" : " (" + r.message + ")");
         break;
       }
       line.push_back(r.q);

@@ -71,19 +71,28 @@ struct PickPlaceMotionPlanner::Impl {
         planes(s.shelf.planes()) {}
 
   // Carrying: the arm must clear the shelf, and the carried object (where the grasp puts it)
-  // the walls; the floor only needs to be not penetrated (the object starts and ends on it).
+  // the walls; the floor only needs to be not penetrated (the object starts and ends on it),
+  // and so does a wall the object stands closer to than the margin at the pick (it is lifted
+  // along it; the placements keep the margin, engine/skills).
   Accept carry_check(const Grasp& g) const {
     const Pose tcp_T_object = g.object_T_tcp.inverse();
-    const double m = o.collision_margin, wall = pp.carried_object_margin;
+    const double m = o.collision_margin;
+    std::vector<double> need(planes.size());
+    for (size_t i = 0; i < planes.size(); ++i) {
+      double start = INFINITY;
+      for (const Eigen::Vector3d& x : points)
+        start = std::min(start, planes[i].signed_distance(scene.object_pose * x));
+      need[i] = planes[i].name == "floor"
+                    ? -0.002
+                    : std::min(pp.carried_object_margin, std::max(start, 0.0) - 0.002);
+    }
     const int tcp = scene.tcp_link();
-    return [this, tcp_T_object, m, wall, tcp](const Eigen::VectorXd& q) {
+    return [this, tcp_T_object, m, need, tcp](const Eigen::VectorXd& q) {
       if (at_start.check(q, m, false).collides) return false;
       const Pose T = scene.model->link_pose(scene.robot_base, q, tcp) * tcp_T_object;
-      for (const Plane& p : planes) {
-        const double need = p.name == "floor" ? -0.002 : wall;
+      for (size_t i = 0; i < planes.size(); ++i)
         for (const Eigen::Vector3d& x : points)
-          if (p.signed_distance(T * x) < need) return false;
-      }
+          if (planes[i].signed_distance(T * x) < need[i]) return false;
       return true;
     };
   }

@@ -47,7 +47,11 @@ std::string generator_json(const GenDataOptions& options);
 // 6: the hand may also approach tilted into the shelf and down at once (sim/hfvc_approach.h).
 // 7: the reach check gives up IK starts stuck away from the target (a few contacts of ~1 in 10
 // scenes change: ReachOptions::abandon_stalled_ik_starts).
-inline constexpr int kGenDataBehaviour = 7;
+// 8: the straight entry into the shelf may start 3 cm before the opening when the arm cannot
+// reach back to 10 cm on the goal's IK branch (SkillOptions::min_entry_clearance); placements
+// keep the carried object's 5 mm off the walls and its lift below the top; an object standing
+// closer to a wall than that is lifted along it (sim/pick_place_skill.cpp carry_check).
+inline constexpr int kGenDataBehaviour = 8;
 
 struct ShardRange {
   uint32_t index = 0, count = 1;

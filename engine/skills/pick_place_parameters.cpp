@@ -53,6 +53,12 @@ std::unique_ptr<PickPlaceMotionPlanner> exact_pick_planner(const SkillContext& c
   return std::make_unique<PickPlaceMotionPlanner>(skill_planning_scene(ctx), SkillOptions{}, pp);
 }
 
+double world_top(const Primitive& p, const Pose& T) {
+  Eigen::Vector3d lo, hi;
+  world_bounds(p, T, &lo, &hi);
+  return hi.z();
+}
+
 struct PickCheck {
   bool done = false;
   ReachStatus status = ReachStatus::kUnreachable;
@@ -129,8 +135,12 @@ void add_pick_place_parameters(const SkillContext& ctx, const ParameterOptions& 
 
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
   for (Candidate& c : placements) {
-    const ShelfFit fit =
-        fit_in_shelf(ctx.shelf, ctx.primitive, o.placement_snap, o.wall_gap, &c.pose);
+    const double lifted = o.lift_height + o.place_clearance;
+    ShelfFit fit = fit_in_shelf(ctx.shelf, ctx.primitive, o.placement_snap, o.wall_gap, &c.pose,
+                                o.carried_object_margin);
+    if (fit == ShelfFit::kInside && ctx.shelf.walls.top &&
+        world_top(ctx.primitive, c.pose) + lifted > ctx.shelf.height() - o.carried_object_margin)
+      fit = ShelfFit::kIntersects;
     if (fit != ShelfFit::kInside) {
       const FilterReason why = fit == ShelfFit::kIntersects ? FilterReason::kPlacementCollides
                                                             : FilterReason::kPlacementOffFloor;

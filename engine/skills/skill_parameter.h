@@ -176,7 +176,7 @@ struct PickPlaceGenerationOptions {
   // floor inset by grid_inset; a placement that overlaps a wall is moved off it (or dropped).
   int grid_x = 3, grid_y = 5;
   double grid_inset = 0.04;      // m
-  double wall_gap = 0.002;       // m kept from walls when a placement is moved off one
+  double wall_gap = 0.002;       // m beyond carried_object_margin when moved off a wall
   double placement_snap = 0.10;  // m: grid placements are moved off walls by up to this
   std::vector<double> planar_rotations{-M_PI / 6, 0.0, M_PI / 6};  // rad, about the current yaw
   bool neighbouring_stable_poses = true;
@@ -185,7 +185,12 @@ struct PickPlaceGenerationOptions {
   std::vector<Pose> extra_placements;
   double pregrasp_clearance = 0.015;  // m, as PickPlaceOptions
   double place_clearance = 0.005;     // m, as SkillOptions
-  GraspOptions grasps;                // max_width: the hand's (SkillOptions::max_grasp_width)
+  // The skill carries the object at least this far from the walls and lifts it this high above
+  // the placement before lowering it: placements (the goal among them) are moved that far off
+  // the walls, and dropped where the lifted object would touch the top.
+  double carried_object_margin = 0.005;  // m, as PickPlaceOptions
+  double lift_height = 0.04;             // m, as SkillOptions
+  GraspOptions grasps;                   // max_width: the hand's (SkillOptions::max_grasp_width)
 };
 
 struct ParameterOptions {

@@ -119,12 +119,13 @@ std::vector<PoseCandidate> hfvc_subgoal_candidates(const Primitive& p, const Pos
   return out;
 }
 
-ShelfFit fit_in_shelf(const Shelf& shelf, const Primitive& p, double snap, double gap, Pose* pose) {
+ShelfFit fit_in_shelf(const Shelf& shelf, const Primitive& p, double snap, double gap, Pose* pose,
+                      double wall_margin) {
   Pose T = *pose;
   rest_on_floor(p, &T);
   Eigen::Vector3d lo, hi;
   world_bounds(p, T, &lo, &hi);
-  const double hx = shelf.depth() / 2, hy = shelf.width() / 2;
+  const double hx = shelf.depth() / 2, hy = shelf.width() / 2, m = wall_margin;
   // Per horizontal axis: the bounds, and whether each side is a wall (else a floor edge). The
   // front (-x) is always open; y+ is the left wall (geometry/shelf.h).
   struct Side {
@@ -134,9 +135,9 @@ ShelfFit fit_in_shelf(const Shelf& shelf, const Primitive& p, double snap, doubl
     bool wall;
   };
   const Side sides[] = {{0, -hx, +1, false},
-                        {0, hx, -1, shelf.walls.back},
-                        {1, -hy, +1, shelf.walls.right},
-                        {1, hy, -1, shelf.walls.left}};
+                        {0, shelf.walls.back ? hx - m : hx, -1, shelf.walls.back},
+                        {1, shelf.walls.right ? -hy + m : -hy, +1, shelf.walls.right},
+                        {1, shelf.walls.left ? hy - m : hy, -1, shelf.walls.left}};
   for (int axis = 0; axis < 2; ++axis) {
     double shift = 0;
     int pushed = 0;
@@ -160,7 +161,7 @@ ShelfFit fit_in_shelf(const Shelf& shelf, const Primitive& p, double snap, doubl
           return s.wall ? ShelfFit::kIntersects : ShelfFit::kOffFloor;
     }
   }
-  if (shelf.walls.top && hi.z() > shelf.height() + 1e-9) return ShelfFit::kIntersects;
+  if (shelf.walls.top && hi.z() > shelf.height() - m + 1e-9) return ShelfFit::kIntersects;
   *pose = T;
   return ShelfFit::kInside;
 }

@@ -44,8 +44,9 @@ enum class ShelfFit { kInside, kIntersects, kOffFloor };
 // off a wall or back from a floor edge by at most `snap` (plus `gap` from a wall). kIntersects
 // when it would stay deeper than that inside a wall (or cannot fit between two), kOffFloor when
 // it hangs over an edge of the floor without a wall by more than `snap`. Does not move the pose
-// unless it returns kInside.
+// unless it returns kInside. `wall_margin` moves every wall (and the top) that much into the
+// free space first: a pick-and-place must keep the carried object off the walls.
 ShelfFit fit_in_shelf(const Shelf& shelf, const Primitive& primitive, double snap, double gap,
-                      Pose* pose);
+                      Pose* pose, double wall_margin = 0);
 
 }  // namespace shelfplan

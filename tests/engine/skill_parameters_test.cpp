@@ -90,10 +90,9 @@ void expect_counts_consistent(const ParameterSet& s) {
     EXPECT_EQ(per_subgoal[i], s.subgoals[i].parameters);
 }
 
-// A 5 x 7 x 9 cm box in the middle of a shelf without a top wall. Under the full shelf's top
-// slab the default base has no grasp of it whose entry, descent and lift the pick-and-place
-// skill can plan (front grasps: "straight entry blocked"), so the tests that need both skills
-// use this one.
+// A 5 x 7 x 9 cm box in the middle of a shelf without a top wall, where grasps from above
+// plan too (under the full shelf's top slab only 2 of its 48 grasps, tilted in from the front,
+// do), so the tests that need many parameters of both skills use this one.
 SkillContext open_middle_box() {
   Shelf open_top;
   open_top.walls = walls_of_type("no_top");
@@ -370,6 +369,50 @@ TEST(SkillParameters, ExtraSubgoalsAndPlacementsGoThroughTheSameFilters) {
   EXPECT_GT(to_goal, 0);
   EXPECT_GT(placed_at_goal, 0);
   expect_counts_consistent(s);
+}
+
+// The skill carries the object at least carried_object_margin off the walls and lifts it
+// lift_height above its placement: a goal touching a wall becomes a placement that far off it
+// (within the goal tolerance), and no placement is kept where the lifted object reaches the top.
+TEST(SkillParameters, PlacementsKeepTheCarriedObjectOffTheWallsAndTheTop) {
+  const SkillContext c = open_middle_box();
+  const PickPlaceGenerationOptions defaults;
+  const double touching_left = c.shelf.width() / 2 - 0.035 - 0.001;  // 1 mm from the wall
+  ParameterOptions o;
+  o.skills = SkillSelection::kPickPlace;
+  o.pick_place.extra_placements = {yawed(0.0, touching_left, 0.045)};
+  const ParameterSet s = generate_parameters(c, o);
+  expect_counts_consistent(s);
+  bool goal_kept = false;
+  for (const SubgoalPose& g : s.subgoals) {
+    Eigen::Vector3d lo, hi;
+    world_bounds(c.primitive, g.pose, &lo, &hi);
+    EXPECT_GE(lo.y(), -c.shelf.width() / 2 + defaults.carried_object_margin - 1e-9) << g.label;
+    EXPECT_LE(hi.y(), c.shelf.width() / 2 - defaults.carried_object_margin + 1e-9) << g.label;
+    EXPECT_LE(hi.x(), c.shelf.depth() / 2 - defaults.carried_object_margin + 1e-9) << g.label;
+    if (g.label != "extra0") continue;
+    goal_kept = true;
+    EXPECT_NEAR(g.pose.translation().y(),
+                touching_left + 0.001 - defaults.carried_object_margin - defaults.wall_gap, 1e-9);
+    EXPECT_LT(std::abs(g.pose.translation().y() - touching_left), 0.015);  // goal tolerance
+  }
+  EXPECT_TRUE(goal_kept);
+
+  // Under the full shelf's 35 cm top: a 31 cm tall box lifted by 4 cm (+ 5 mm clearance) would
+  // come within the margin of the top everywhere; a 25 cm one would not (standing placements
+  // only: lying down it would fit).
+  o.pick_place.extra_placements.clear();
+  o.pick_place.neighbouring_stable_poses = false;
+  for (const double height : {0.31, 0.25}) {
+    const SkillContext tall =
+        context(Primitive::cuboid(0.05, 0.07, height), yawed(0.0, 0.0, height / 2));
+    const ParameterSet t = generate_parameters(tall, o);
+    const int collides = filtered(t, FilterReason::kPlacementCollides);
+    if (height > 0.3)
+      EXPECT_EQ(collides, t.placement_candidates) << height;
+    else
+      EXPECT_LT(collides, t.placement_candidates / 2) << height;
+  }
 }
 
 // With the skill's own approach planner as the last filter, every kept HFVC parameter is one

@@ -10,6 +10,7 @@
 #include "geometry/scene.h"
 #include "shelfplan/source_dir.h"
 #include "sim/grasp.h"
+#include "sim/panda.h"
 #include "sim/pick_place_skill.h"
 #include "sim/skill_parameters.h"
 
@@ -226,6 +227,73 @@ TEST(PickPlaceSkill, PicksACylinderAcrossItsDiameter) {
   const Outcome out = execute_pick_place(world, p, SkillOptions{}, {}, nullptr, &report);
   EXPECT_EQ(out.status, ExecutionStatus::kCompleted) << out.message;
   EXPECT_NEAR(report.grip_width, 0.066, 0.003);
+  EXPECT_LT(out.add_to_subgoal, 0.01);
+  EXPECT_TRUE(out.preconditions_satisfied);
+}
+
+// The standing gelatin box in the middle of a shelf with a top: no straight-down hand fits
+// under the top wall, and the hand tilted 30 deg down into the shelf cannot be carried back on
+// its IK branch to 10 cm before the opening (the arm would fold onto its base). The entry line
+// then starts where the arm still reaches, outside the opening by at least
+// min_entry_clearance, and the pick-and-place runs.
+WorldSpec standing_gelatin_box_in_the_middle() {
+  WorldSpec spec;
+  spec.robot_base.translation() << -0.60, 0, -0.40;  // the default of task files
+  spec.shelf.friction = 0.6;
+  spec.object.primitive = Primitive::cuboid(0.028, 0.085, 0.073);
+  spec.object.mass = 0.097;
+  spec.object.friction = 0.5;
+  spec.object_pose = placement_pose(spec.object.primitive, Placement{{0.05, 0.0}, M_PI / 2, "z-"});
+  return spec;
+}
+
+TEST(PickPlaceSkill, EntersUnderATopWallFromWhereTheArmReaches) {
+  const WorldSpec spec = standing_gelatin_box_in_the_middle();
+  PickPlaceParameter p;
+  p.placement = placement_pose(spec.object.primitive, Placement{{-0.15, 0.0}, M_PI / 2, "z-"});
+
+  SkillOptions full_entry_only;
+  full_entry_only.min_entry_clearance = full_entry_only.entry_clearance;
+  World before_fix(spec);
+  EXPECT_FALSE(plan_pick_place(planning_scene(before_fix), p, full_entry_only).feasible);
+
+  World world(spec);
+  const SkillOptions o;
+  const PickPlaceMotion plan = plan_pick_place(planning_scene(world), p, o);
+  ASSERT_TRUE(plan.feasible) << plan.message;
+  const double front = -spec.shelf.depth() / 2;
+  const double entry_x = world.model()
+                             .link_pose(spec.robot_base, plan.approach.entry,
+                                        world.model().link_index(panda::kTcpLink))
+                             .translation()
+                             .x();
+  EXPECT_LE(entry_x, front - o.min_entry_clearance + 1e-3);
+  EXPECT_GT(entry_x, front - o.entry_clearance + 1e-3);  // shortened, not the full line
+
+  const Outcome out = execute_pick_place(world, p, o);
+  EXPECT_EQ(out.status, ExecutionStatus::kCompleted) << out.message;
+  EXPECT_TRUE(out.faults.empty()) << out.message;
+  EXPECT_GT((out.reached_pose.translation() - out.start_pose.translation()).norm(), 0.15);
+  EXPECT_LT(out.add_to_subgoal, 0.01);
+  EXPECT_TRUE(out.preconditions_satisfied);
+}
+
+// A box standing 1 mm from the back wall, grasped from above across its width: the lift
+// along the wall must not be refused for the wall being closer than the carried object's
+// margin (it is lifted along it, not into it), and the box ends where it is placed.
+TEST(PickPlaceSkill, LiftsAnObjectStandingAgainstTheBackWall) {
+  WorldSpec spec = middle_spec();
+  spec.object.primitive = Primitive::cuboid(0.05, 0.05, 0.10);
+  spec.object.mass = 0.3;
+  const double x = spec.shelf.depth() / 2 - 0.025 - 0.001;
+  spec.object_pose = placement_pose(spec.object.primitive, Placement{{x, 0.0}, 0.0, "z-"});
+  World world(spec);
+  PickPlaceParameter p;
+  p.placement = placement_pose(spec.object.primitive, Placement{{0.0, -0.1}, 0.0, "z-"});
+  const Outcome out = execute_pick_place(world, p, SkillOptions{});
+  EXPECT_EQ(out.status, ExecutionStatus::kCompleted) << out.message;
+  EXPECT_TRUE(out.faults.empty()) << out.message;
+  EXPECT_GT((out.reached_pose.translation() - out.start_pose.translation()).norm(), 0.15);
   EXPECT_LT(out.add_to_subgoal, 0.01);
   EXPECT_TRUE(out.preconditions_satisfied);
 }
