@@ -165,8 +165,8 @@ HfvcApproach HfvcApproachPlanner::plan(const HfvcParameter& p) const {
       return true;
     };
     std::string why;
-    const auto plan =
-        plan_tcp_approach(scene_, checker, {pre}, true, fingers, o, &why, whole_motion);
+    const auto plan = plan_tcp_approach(scene_, checker, {pre}, true, fingers, o, o.entry_clearance,
+                                        &why, whole_motion);
     if (!plan) {
       last = why + (follow_why.empty() ? "" : " (motion to the subgoal: " + follow_why + ")");
       best.rejections.push_back(what + last);

@@ -84,7 +84,7 @@ std::optional<ApproachPlan> plan_tcp_approach(const PlanningScene& scene,
                                               const CollisionChecker& checker,
                                               const std::vector<Pose>& goals, bool include_object,
                                               double fingers, const SkillOptions& o,
-                                              std::string* why,
+                                              double min_entry_clearance, std::string* why,
                                               const ConfigurationFilter& accept_goal) {
   const RobotModel& m = *scene.model;
   const int tcp = scene.tcp_link();
@@ -99,6 +99,9 @@ std::optional<ApproachPlan> plan_tcp_approach(const PlanningScene& scene,
   posture[panda::kFingerDof0] = posture[panda::kFingerDof1] = fingers;
   const double front = -scene.shelf.depth() / 2;
   std::string last = "no candidate pose";
+  // A goal whose line only starts short of entry_clearance is kept in case no goal has the
+  // full line: where the full line plans, the plan is the one it always was.
+  std::optional<ApproachPlan> short_entry;
   for (const Pose& goal : goals) {
     Eigen::VectorXd seed = scene.q;
     seed[panda::kFingerDof0] = seed[panda::kFingerDof1] = fingers;
@@ -117,8 +120,8 @@ std::optional<ApproachPlan> plan_tcp_approach(const PlanningScene& scene,
     IkOptions local = o.ik;
     local.seeds = 2;
     local.local_first = true;
-    bool ok = true;
-    const double short_entry_x = front - o.min_entry_clearance;
+    bool ok = true, shortened = false;
+    const double short_entry_x = front - min_entry_clearance;
     for (int k = steps - 1; k >= 0 && ok; --k) {
       Pose T = goal;
       T.translation() =
@@ -126,19 +129,19 @@ std::optional<ApproachPlan> plan_tcp_approach(const PlanningScene& scene,
       const IkResult r =
           solve_ik(m, scene.robot_base, tcp, T, line.back(), line.back(), local, free);
       if (!r.ok() || (r.q - line.back()).cwiseAbs().maxCoeff() > 0.3) {
-        // Outside the opening already: start the line at the last reached waypoint.
-        if (line.size() > 1 &&
-            m.link_pose(scene.robot_base, line.back(), tcp).translation().x() <= short_entry_x)
-          break;
-        ok = false;
         last = std::string("straight entry ") + (r.ok() ? "jumps IK branch" : "blocked") + " " +
                std::to_string(steps - k) + " cm back from the goal" +
                (r.ok() ? "" : " (" + r.message + ")");
+        // Outside the opening already: the line may start at the last reached waypoint.
+        shortened =
+            line.size() > 1 &&
+            m.link_pose(scene.robot_base, line.back(), tcp).translation().x() <= short_entry_x;
+        ok = shortened;
         break;
       }
       line.push_back(r.q);
     }
-    if (!ok) continue;
+    if (!ok || (shortened && short_entry)) continue;
     std::reverse(line.begin(), line.end());
     const CollisionReport seg = checker.check_segment(scene.q, line.front(), margin, true);
     if (seg.collides) {
@@ -149,8 +152,10 @@ std::optional<ApproachPlan> plan_tcp_approach(const PlanningScene& scene,
     plan.entry = line.front();
     plan.line = std::move(line);
     plan.goal_tcp = goal;
-    return plan;
+    if (!shortened) return plan;
+    short_entry = std::move(plan);
   }
+  if (short_entry) return short_entry;
   if (why) *why = last;
   return std::nullopt;
 }

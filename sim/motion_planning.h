@@ -62,13 +62,16 @@ bool ik_line(const PlanningScene& scene, const IkOptions& ik, double max_jump,
 // Plans the TCP to the first of `goals` that is reachable and collision-free through the
 // shelf's open front: IK at the goal (`accept_goal`, if given, vetoes further), a straight line
 // in from SkillOptions::entry_clearance in front of the opening, and a collision-free joint move
-// from scene.q to the entry. `checker` must hold the scene's object pose. `fingers` is the
-// opening per finger assumed by the checks; include_object false ignores the object.
+// from scene.q to the entry. Where the arm cannot reach that far back on the goal's IK branch,
+// the line may start as close as `min_entry_clearance` to the opening (pass entry_clearance
+// for the full line only); a goal with the full line is preferred to one without.
+// `checker` must hold the scene's object pose. `fingers` is the opening per finger assumed by
+// the checks; include_object false ignores the object.
 std::optional<ApproachPlan> plan_tcp_approach(const PlanningScene& scene,
                                               const CollisionChecker& checker,
                                               const std::vector<Pose>& goals, bool include_object,
                                               double fingers, const SkillOptions& options,
-                                              std::string* why,
+                                              double min_entry_clearance, std::string* why,
                                               const ConfigurationFilter& accept_goal = {});
 
 }  // namespace shelfplan

@@ -122,7 +122,8 @@ struct PickPlaceMotionPlanner::Impl {
     const Pose lift0 = lifted(G0);
     plan->grasp = g;
     std::string w;
-    const auto a = plan_tcp_approach(scene, at_start, {pre0}, true, panda::kFingerMax, o, &w);
+    const auto a = plan_tcp_approach(scene, at_start, {pre0}, true, panda::kFingerMax, o,
+                                     o.min_entry_clearance, &w);
     if (!a) {
       *why = "pre-grasp: " + w;
       return false;

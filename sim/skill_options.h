@@ -27,9 +27,12 @@ struct SkillOptions {
   double cartesian_speed = 0.08;    // m/s, straight hand moves
   double collision_margin = 0.005;  // m, planning clearance robot-shelf and robot-object
   double entry_clearance = 0.10;    // m, TCP in front of the shelf opening before entering
-  // When the arm cannot reach that far back on the goal's IK branch (a hand tilted down into
-  // the middle of the shelf would fold the arm onto its base), the line may start as close as
-  // this to the opening; the joint move to it is collision-checked like any other.
+  // Pick-and-place grasps only: when the arm cannot reach that far back on the grasp's IK branch
+  // (a hand tilted down into the middle of the shelf would fold the arm onto its base), the
+  // line may start as close as this to the opening; the joint move to it is collision-checked
+  // like any other. HFVC pre-contacts keep the full line: allowing it there picked other
+  // pre-contact poses than before, and on bench-labels' brick-front-push one whose finger then
+  // touched the shelf during the push.
   double min_entry_clearance = 0.03;             // m
   double max_approach_tilt = 60.0 * M_PI / 180;  // rad, hand axis tilt from the contact normal
   // The hand carried rigidly with the object to the subgoal (sim/hfvc_approach.h) must stay this

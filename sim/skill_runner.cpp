@@ -239,7 +239,7 @@ std::optional<ApproachPlan> SkillRunner::plan_approach(const std::vector<Pose>& 
                                                        std::string* why) {
   checker_.set_object_pose(world_.object_pose());
   return plan_tcp_approach(planning_scene(world_), checker_, goals, include_object, fingers,
-                           options_, why);
+                           options_, options_.entry_clearance, why);
 }
 
 Pose SkillRunner::estimate_object_pose() {

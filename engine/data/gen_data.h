@@ -51,7 +51,8 @@ std::string generator_json(const GenDataOptions& options);
 // reach back to 10 cm on the goal's IK branch (SkillOptions::min_entry_clearance); placements
 // keep the carried object's 5 mm off the walls and its lift below the top; an object standing
 // closer to a wall than that is lifted along it (sim/pick_place_skill.cpp carry_check).
-inline constexpr int kGenDataBehaviour = 8;
+// 9: the shortened entry of 8 for pick-and-place grasps only (HFVC pre-contacts as in 7).
+inline constexpr int kGenDataBehaviour = 9;
 
 struct ShardRange {
   uint32_t index = 0, count = 1;
