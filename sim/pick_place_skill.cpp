@@ -62,37 +62,39 @@ struct PickPlaceMotionPlanner::Impl {
   CollisionChecker at_start;
   std::vector<Eigen::Vector3d> points;  // the object's model points (carried-object check)
   std::vector<Plane> planes;
+  std::vector<double> carry_clearance;  // per plane, what the carried object must keep from it
   Impl(const PlanningScene& s, const SkillOptions& so, const PickPlaceOptions& ppo)
       : scene(s),
         o(so),
         pp(ppo),
         at_start(*s.model, s.robot_base, s.shelf, s.object, s.object_pose),
         points(s.object.primitive.model_points()),
-        planes(s.shelf.planes()) {}
+        planes(s.shelf.planes()) {
+    // The floor only needs to be not penetrated (the object starts and ends on it), and so does
+    // a wall the object stands closer to than the margin at the pick (it is lifted along it;
+    // the placements keep the margin, engine/skills); other walls keep the margin.
+    for (const Plane& p : planes) {
+      double start = INFINITY;
+      for (const Eigen::Vector3d& x : points)
+        start = std::min(start, p.signed_distance(scene.object_pose * x));
+      carry_clearance.push_back(
+          p.name == "floor" ? -0.002
+                            : std::min(pp.carried_object_margin, std::max(start, 0.0) - 0.002));
+    }
+  }
 
   // Carrying: the arm must clear the shelf, and the carried object (where the grasp puts it)
-  // the walls; the floor only needs to be not penetrated (the object starts and ends on it),
-  // and so does a wall the object stands closer to than the margin at the pick (it is lifted
-  // along it; the placements keep the margin, engine/skills).
+  // keep carry_clearance from each shelf plane.
   Accept carry_check(const Grasp& g) const {
     const Pose tcp_T_object = g.object_T_tcp.inverse();
     const double m = o.collision_margin;
-    std::vector<double> need(planes.size());
-    for (size_t i = 0; i < planes.size(); ++i) {
-      double start = INFINITY;
-      for (const Eigen::Vector3d& x : points)
-        start = std::min(start, planes[i].signed_distance(scene.object_pose * x));
-      need[i] = planes[i].name == "floor"
-                    ? -0.002
-                    : std::min(pp.carried_object_margin, std::max(start, 0.0) - 0.002);
-    }
     const int tcp = scene.tcp_link();
-    return [this, tcp_T_object, m, need, tcp](const Eigen::VectorXd& q) {
+    return [this, tcp_T_object, m, tcp](const Eigen::VectorXd& q) {
       if (at_start.check(q, m, false).collides) return false;
       const Pose T = scene.model->link_pose(scene.robot_base, q, tcp) * tcp_T_object;
       for (size_t i = 0; i < planes.size(); ++i)
         for (const Eigen::Vector3d& x : points)
-          if (planes[i].signed_distance(T * x) < need[i]) return false;
+          if (planes[i].signed_distance(T * x) < carry_clearance[i]) return false;
       return true;
     };
   }

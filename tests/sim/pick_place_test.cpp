@@ -231,6 +231,16 @@ TEST(PickPlaceSkill, PicksACylinderAcrossItsDiameter) {
   EXPECT_TRUE(out.preconditions_satisfied);
 }
 
+// A completed, fault-free pick-and-place that moved the object at least 15 cm and put it
+// within 1 cm (ADD) of its placement.
+void expect_moved_and_placed(const Outcome& out) {
+  EXPECT_EQ(out.status, ExecutionStatus::kCompleted) << out.message;
+  EXPECT_TRUE(out.faults.empty()) << out.message;
+  EXPECT_GT((out.reached_pose.translation() - out.start_pose.translation()).norm(), 0.15);
+  EXPECT_LT(out.add_to_subgoal, 0.01);
+  EXPECT_TRUE(out.preconditions_satisfied);
+}
+
 // The standing gelatin box in the middle of a shelf with a top: no straight-down hand fits
 // under the top wall, and the hand tilted 30 deg down into the shelf cannot be carried back on
 // its IK branch to 10 cm before the opening (the arm would fold onto its base). The entry line
@@ -271,11 +281,7 @@ TEST(PickPlaceSkill, EntersUnderATopWallFromWhereTheArmReaches) {
   EXPECT_GT(entry_x, front - o.entry_clearance + 1e-3);  // shortened, not the full line
 
   const Outcome out = execute_pick_place(world, p, o);
-  EXPECT_EQ(out.status, ExecutionStatus::kCompleted) << out.message;
-  EXPECT_TRUE(out.faults.empty()) << out.message;
-  EXPECT_GT((out.reached_pose.translation() - out.start_pose.translation()).norm(), 0.15);
-  EXPECT_LT(out.add_to_subgoal, 0.01);
-  EXPECT_TRUE(out.preconditions_satisfied);
+  expect_moved_and_placed(out);
 }
 
 // A box standing 1 mm from the back wall, grasped from above across its width: the lift
@@ -291,11 +297,7 @@ TEST(PickPlaceSkill, LiftsAnObjectStandingAgainstTheBackWall) {
   PickPlaceParameter p;
   p.placement = placement_pose(spec.object.primitive, Placement{{0.0, -0.1}, 0.0, "z-"});
   const Outcome out = execute_pick_place(world, p, SkillOptions{});
-  EXPECT_EQ(out.status, ExecutionStatus::kCompleted) << out.message;
-  EXPECT_TRUE(out.faults.empty()) << out.message;
-  EXPECT_GT((out.reached_pose.translation() - out.start_pose.translation()).norm(), 0.15);
-  EXPECT_LT(out.add_to_subgoal, 0.01);
-  EXPECT_TRUE(out.preconditions_satisfied);
+  expect_moved_and_placed(out);
 }
 
 TEST(PickPlaceSkill, SlipperyPadsLoseTheObject) {
