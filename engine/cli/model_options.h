@@ -19,6 +19,8 @@ inline void add_size_options(CLI::App& app, precondition::ModelSizes* s) {
   app.add_option("--center-width", s->center_width, "Per-centre layer width")->check(range);
   app.add_option("--global-width", s->global_width, "Global feature width")->check(range);
   app.add_option("--head-width", s->head_width, "Head MLP width")->check(CLI::Range(2, 4096));
+  app.add_option("--param-to-head", s->param_to_head,
+                 "Also feed the parameter to the head MLP (1) or only to the object points (0)");
 }
 
 }  // namespace shelfplan::cli

@@ -4,7 +4,8 @@
 // (softmax sampling) and predicts where each leaves the object. Edge cost: D(parent, child)
 // (d + 0.5 theta); heuristic: p * D(child, goal) + (1 - p) * 1, with p the incoming action's
 // predicted probability (or, with FailureCost::kStayPut, (1 - p) * (D(parent, goal) + d)). The
-// search stops at the first generated node that passes the goal test. When the expansions or the
+// search stops at the first expansion that generates a node passing the goal test, and returns
+// the path to the one of them with the smallest f. When the expansions or the
 // time run out first, the path to the best open node is returned (status budget_exhausted): the
 // generated node with the smallest f: real-time search commits to its first action anyway. A search
 // that expanded every node within the depth without reaching the goal ends no_plan, or, with
@@ -80,12 +81,10 @@ class RtaStarPlanner : public Planner {
         return finish(budget ? PlanStatus::kBudgetExhausted : PlanStatus::kError, error,
                       budget ? best_open(open) : -1);
       }
-      for (int c : children) {
-        if (problem.goal.reached(nodes_[c].state.pose))
-          return finish(PlanStatus::kFound,
-                        "path to the goal of " + std::to_string(nodes_[c].depth) + " actions", c);
-        open.push(c);
-      }
+      if (const int c = best_at_goal(problem, children); c >= 0)
+        return finish(PlanStatus::kFound,
+                      "path to the goal of " + std::to_string(nodes_[c].depth) + " actions", c);
+      for (int c : children) open.push(c);
     }
     if (nodes_.size() == 1)
       return finish(PlanStatus::kNoPlan, "no applicable action at the start", -1);
@@ -189,6 +188,19 @@ class RtaStarPlanner : public Planner {
     for (double& v : s.p) v = std::clamp(v, 0.0, 1.0);
     *p = std::move(s.p);
     return true;
+  }
+
+  // The search stops at the first expansion with a child at the goal; when several children
+  // reach it (a slide and a pick-and-place to the goal, subgoals within the tolerance), the one
+  // with the smallest f, not the first generated: with a learned scorer the first can be a
+  // p = 0.02 slide next to a p = 1 pick-and-place. -1 when none reaches the goal.
+  int best_at_goal(const PlanningProblem& problem, const std::vector<int>& children) const {
+    int best = -1;
+    for (int c : children)
+      if (problem.goal.reached(nodes_[c].state.pose) &&
+          (best < 0 || nodes_[c].f() < nodes_[best].f()))
+        best = c;
+    return best;
   }
 
   // The generated node (open or expanded, not the root) with the smallest f: where real-time

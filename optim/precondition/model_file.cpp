@@ -40,7 +40,8 @@ nlohmann::json sizes_json(const ModelSizes& s) {
           {"group_width", s.group_width},
           {"center_width", s.center_width},
           {"global_width", s.global_width},
-          {"head_width", s.head_width}};
+          {"head_width", s.head_width},
+          {"param_to_head", s.param_to_head}};
 }
 
 ModelSizes sizes_from_json(const nlohmann::json& j) {
@@ -54,6 +55,7 @@ ModelSizes sizes_from_json(const nlohmann::json& j) {
   s.center_width = j.at("center_width").get<int>();
   s.global_width = j.at("global_width").get<int>();
   s.head_width = j.at("head_width").get<int>();
+  s.param_to_head = j.value("param_to_head", false);  // absent: a file from before the option
   return s;
 }
 

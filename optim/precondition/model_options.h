@@ -29,7 +29,8 @@ inline constexpr double kPositionScale = 0.1;
 //   local         f1 = max over the group of relu(W1 h0_j + W1x (x_j - c))    (group_width)
 //   per centre    f2 = relu(W2 f1)                                          (center_width)
 //   global        g  = max over centres of relu(W3 f2 + W3x c)              (global_width)
-//   head          MLP [g_object, g_env] -> head_width -> head_width/2 -> logit (+6 for dyn)
+//   head          MLP [g_object, g_env(, parameter)] -> head_width -> head_width/2 -> logit
+//                 (+6 for dyn)
 struct ModelSizes {
   int object_points = 256;
   int environment_points = 256;
@@ -41,6 +42,12 @@ struct ModelSizes {
   int center_width = 64;
   int global_width = 64;
   int head_width = 64;
+  // The parameter also enters the head directly (full and dyn; no-params has none). Without it
+  // the parameter reaches the head only through the object branch's max-pooling, which keeps
+  // per channel the one point where it fires: the subgoal's size and the contact's place
+  // survive only as far as they change that maximum. Model files without the field predate it
+  // and load as false.
+  bool param_to_head = true;
 
   bool operator==(const ModelSizes&) const = default;
   // Empty when valid, else what is wrong.

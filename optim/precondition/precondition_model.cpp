@@ -92,7 +92,9 @@ NetworkImpl::NetworkImpl(ModelVariant variant, const ModelSizes& s) : variant_(v
   object_ =
       register_module("object", Branch(variant == ModelVariant::kNoParams ? 0 : kParamFeatures, s));
   environment_ = register_module("environment", Branch(0, s));
-  h1_ = register_module("h1", linear(2 * s.global_width, s.head_width));
+  param_to_head_ = s.param_to_head && variant != ModelVariant::kNoParams;
+  h1_ = register_module(
+      "h1", linear(2 * s.global_width + (param_to_head_ ? kParamFeatures : 0), s.head_width));
   h2_ = register_module("h2", linear(s.head_width, s.head_width / 2));
   out_ = register_module("out", linear(s.head_width / 2, outputs()));
   if (outputs() > 1) {  // dyn starts at the subgoal: a zero delta
@@ -120,7 +122,9 @@ torch::Tensor NetworkImpl::head(const CloudTensors& object,
   torch::Tensor ge = environment_feature;
   go = go.expand({B, go.size(1)});
   ge = ge.expand({B, ge.size(1)});
-  const torch::Tensor h = torch::relu(h2_(torch::relu(h1_(torch::cat({go, ge}, 1)))));
+  const torch::Tensor in =
+      param_to_head_ ? torch::cat({go, ge, params}, 1) : torch::cat({go, ge}, 1);
+  const torch::Tensor h = torch::relu(h2_(torch::relu(h1_(in))));
   return out_(h);
 }
 

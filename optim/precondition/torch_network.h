@@ -54,6 +54,7 @@ class NetworkImpl : public torch::nn::Module {
 
  private:
   ModelVariant variant_;
+  bool param_to_head_ = false;  // ModelSizes::param_to_head, for full and dyn
   Branch object_{nullptr}, environment_{nullptr};
   torch::nn::Linear h1_{nullptr}, h2_{nullptr}, out_{nullptr};
 };

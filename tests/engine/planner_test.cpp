@@ -34,6 +34,10 @@ class GridGenerator : public ActionGenerator {
   std::vector<Action> generate(const PlanningState& s, const Pose& goal,
                                const SkillMask&) const override {
     std::vector<Action> out;
+    if (risky_direct)
+      out.push_back(move_action(
+          s.pose, goal.translation() + Eigen::Vector3d(0.005, 0, 0) - s.pose.translation(),
+          "risky"));
     const Eigen::Vector3d d[4] = {{step_, 0, 0}, {-step_, 0, 0}, {0, step_, 0}, {0, -step_, 0}};
     for (const auto& delta : d)
       for (int c = 0; c < contacts_; ++c)
@@ -48,6 +52,8 @@ class GridGenerator : public ActionGenerator {
   }
   mutable int calls = 0;
   bool stay = false;  // also offer an action that leaves the object (almost) where it is
+  // also offer, first, an unlikely action to 5 mm from the goal (within its tolerance)
+  bool risky_direct = false;
 
  private:
   double step_;
@@ -62,7 +68,8 @@ class NoActions : public ActionGenerator {
   }
 };
 
-// p by the contact label: contact-0 always fails, others succeed with p = 0.9; "direct" 0.8.
+// p by the contact label: contact-0 always fails, others succeed with p = 0.9; "direct" 0.8,
+// "risky" 0.05.
 class LabelScorer : public Scorer {
  public:
   explicit LabelScorer(double sleep_s = 0) : sleep_s_(sleep_s) {}
@@ -71,7 +78,10 @@ class LabelScorer : public Scorer {
     if (sleep_s_ > 0) std::this_thread::sleep_for(std::chrono::duration<double>(sleep_s_));
     ScoreResult r;
     for (const Action& a : actions)
-      r.p.push_back(a.label == "contact-0" ? 0.0 : a.label == "direct" ? 0.8 : 0.9);
+      r.p.push_back(a.label == "contact-0" ? 0.0
+                    : a.label == "direct"  ? 0.8
+                    : a.label == "risky"   ? 0.05
+                                           : 0.9);
     return r;
   }
 
@@ -107,6 +117,21 @@ TEST(Planner, FindsTheObviousOneStepPlan) {
   EXPECT_NEAR((r.steps[0].predicted.translation() - goal.translation()).norm(), 0, 1e-12);
   EXPECT_EQ(r.expansions, 1);
   EXPECT_DOUBLE_EQ(r.best_p, 0.9);
+}
+
+// Two actions reach the goal in the first expansion; the unlikely one is generated first. The
+// planner returns the likelier (smaller f), not the first it saw.
+TEST(Planner, OfSeveralActionsToTheGoalTheLikeliestIsReturned) {
+  GridGenerator gen(0.05, 3, true);
+  gen.risky_direct = true;
+  LabelScorer scorer;
+  const Pose goal = make_pose({0.12, -0.07, 0.05});
+  Fixture f(gen, scorer, goal);
+  const PlanResult r = f.planner->plan(f.problem, {});
+  ASSERT_EQ(r.status, PlanStatus::kFound) << r.message;
+  ASSERT_EQ(r.steps.size(), 1u);
+  EXPECT_EQ(r.steps[0].action.label, "direct");
+  EXPECT_DOUBLE_EQ(r.steps[0].p, 0.8);
 }
 
 // An action already tried from the start without moving the object is not offered there

@@ -388,8 +388,8 @@ TEST_P(KnownOptimum, NoWrongSolvedClaims) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllSolvers, KnownOptimum, ::testing::ValuesIn(registered()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string s = info.param;
+                         [](const ::testing::TestParamInfo<std::string>& solver) {
+                           std::string s = solver.param;
                            for (char& ch : s)
                              if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                            return s;

@@ -118,6 +118,34 @@ TEST_F(ModelFileTest, WrongVariantOrSizesAreIncompatible) {
   EXPECT_EQ(r.status, ModelStatus::kIncompatible) << r.message;
   r = load_bytes(edit("\"centers\":8", "\"centers\":0"));
   EXPECT_EQ(r.status, ModelStatus::kIncompatible) << r.message;
+  // Without the field the header describes the older head (no parameter input), which the
+  // weights of this file do not fit.
+  r = load_bytes(edit("\"param_to_head\":true", "\"param_to_hea_\":true"));
+  EXPECT_EQ(r.status, ModelStatus::kIncompatible) << r.message;
+}
+
+// A model file written before ModelSizes::param_to_head existed has no such field: it loads
+// as the head without the parameter.
+TEST_F(ModelFileTest, AFileFromBeforeParamToHeadLoads) {
+  const TrainingSet set = testing::synthetic_set(2, 4, 1);
+  TrainOptions o;
+  o.sizes = testing::tiny_sizes();
+  o.sizes.param_to_head = false;
+  o.epochs = 1;
+  o.threads = 1;
+  PreconditionModel model;
+  ASSERT_TRUE(train_model(set, set, o, &model).ok());
+  const std::string path = ::testing::TempDir() + "/old_head.spm";
+  ASSERT_TRUE(model.save(path).ok());
+  std::string bytes = read_all(path);
+  const size_t at = bytes.find("\"param_to_head\":false");
+  ASSERT_NE(at, std::string::npos);
+  bytes.replace(at, 15, "\"param_to_hea_\"");
+  write_all(path, reseal(bytes));
+  PreconditionModel old;
+  const ModelResult r = old.load(path);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_FALSE(old.info().sizes.param_to_head);
 }
 
 }  // namespace
