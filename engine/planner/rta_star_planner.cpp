@@ -5,9 +5,9 @@
 // (d + 0.5 theta); heuristic: p * D(child, goal) + (1 - p) * 1, with p the incoming action's
 // predicted probability (or, with FailureCost::kStayPut, (1 - p) * (D(parent, goal) + d)). The
 // search stops at the first expansion that generates a node passing the goal test, and returns
-// the path to the one of them with the smallest f. When the expansions or the
-// time run out first, the path to the best open node is returned (status budget_exhausted): the
-// generated node with the smallest f: real-time search commits to its first action anyway. A search
+// the path to the one of them with the smallest f. When the expansions or the time run out
+// first, the path to the best open node is returned (status budget_exhausted): the generated
+// node with the smallest f: real-time search commits to its first action anyway. A search
 // that expanded every node within the depth without reaching the goal ends no_plan, or, with
 // commit_when_depth_limited, returns the path to its best node (status depth_limited).
 #include <algorithm>

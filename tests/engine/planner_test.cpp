@@ -105,12 +105,21 @@ struct Fixture {
   }
 };
 
-TEST(Planner, FindsTheObviousOneStepPlan) {
+// The grid with a direct move to a goal one step away (plus a "risky" one when asked), planned
+// with the label scorer.
+PlanResult plan_direct(bool risky_direct, Pose* goal_out = nullptr) {
   GridGenerator gen(0.05, 3, true);
+  gen.risky_direct = risky_direct;
   LabelScorer scorer;
   const Pose goal = make_pose({0.12, -0.07, 0.05});
+  if (goal_out) *goal_out = goal;
   Fixture f(gen, scorer, goal);
-  const PlanResult r = f.planner->plan(f.problem, {});
+  return f.planner->plan(f.problem, {});
+}
+
+TEST(Planner, FindsTheObviousOneStepPlan) {
+  Pose goal;
+  const PlanResult r = plan_direct(false, &goal);
   ASSERT_EQ(r.status, PlanStatus::kFound) << r.message;
   ASSERT_EQ(r.steps.size(), 1u);
   EXPECT_EQ(r.steps[0].action.label, "direct");
@@ -122,12 +131,7 @@ TEST(Planner, FindsTheObviousOneStepPlan) {
 // Two actions reach the goal in the first expansion; the unlikely one is generated first. The
 // planner returns the likelier (smaller f), not the first it saw.
 TEST(Planner, OfSeveralActionsToTheGoalTheLikeliestIsReturned) {
-  GridGenerator gen(0.05, 3, true);
-  gen.risky_direct = true;
-  LabelScorer scorer;
-  const Pose goal = make_pose({0.12, -0.07, 0.05});
-  Fixture f(gen, scorer, goal);
-  const PlanResult r = f.planner->plan(f.problem, {});
+  const PlanResult r = plan_direct(true);
   ASSERT_EQ(r.status, PlanStatus::kFound) << r.message;
   ASSERT_EQ(r.steps.size(), 1u);
   EXPECT_EQ(r.steps[0].action.label, "direct");

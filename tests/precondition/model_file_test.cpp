@@ -30,18 +30,23 @@ std::string reseal(std::string bytes) {
   return bytes;
 }
 
+// A one-epoch model of `sizes` on a tiny synthetic set, saved to `path`.
+void save_tiny_model(const ModelSizes& sizes, const std::string& path) {
+  const TrainingSet set = testing::synthetic_set(2, 4, 1);
+  TrainOptions o;
+  o.sizes = sizes;
+  o.epochs = 1;
+  o.threads = 1;
+  PreconditionModel model;
+  ASSERT_TRUE(train_model(set, set, o, &model).ok());
+  ASSERT_TRUE(model.save(path).ok());
+}
+
 class ModelFileTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    const TrainingSet set = testing::synthetic_set(2, 4, 1);
-    TrainOptions o;
-    o.sizes = testing::tiny_sizes();
-    o.epochs = 1;
-    o.threads = 1;
-    PreconditionModel model;
-    ASSERT_TRUE(train_model(set, set, o, &model).ok());
     good_ = ::testing::TempDir() + "/good.spm";
-    ASSERT_TRUE(model.save(good_).ok());
+    save_tiny_model(testing::tiny_sizes(), good_);
   }
   ModelResult load_bytes(const std::string& bytes) {
     const std::string path = ::testing::TempDir() + "/bad.spm";
@@ -127,16 +132,11 @@ TEST_F(ModelFileTest, WrongVariantOrSizesAreIncompatible) {
 // A model file written before ModelSizes::param_to_head existed has no such field: it loads
 // as the head without the parameter.
 TEST_F(ModelFileTest, AFileFromBeforeParamToHeadLoads) {
-  const TrainingSet set = testing::synthetic_set(2, 4, 1);
-  TrainOptions o;
-  o.sizes = testing::tiny_sizes();
-  o.sizes.param_to_head = false;
-  o.epochs = 1;
-  o.threads = 1;
-  PreconditionModel model;
-  ASSERT_TRUE(train_model(set, set, o, &model).ok());
+  ModelSizes sizes = testing::tiny_sizes();
+  sizes.param_to_head = false;
   const std::string path = ::testing::TempDir() + "/old_head.spm";
-  ASSERT_TRUE(model.save(path).ok());
+  save_tiny_model(sizes, path);
+  ASSERT_FALSE(::testing::Test::HasFatalFailure());
   std::string bytes = read_all(path);
   const size_t at = bytes.find("\"param_to_head\":false");
   ASSERT_NE(at, std::string::npos);
