@@ -94,6 +94,7 @@ class BenchPlannerCommand : public Command {
         options.dyn_model_path = run_.dyn_model;
         options.seed = seed;
         options.failure_cost = run_.failure_cost;
+        options.min_probability = run_.min_probability;
         options.skill.hfvc.solver = common.solver.empty() ? task.solver : common.solver;
         const MethodSetup setup = make_method_setup(task, options);
         if (!setup.ok()) {

@@ -52,7 +52,9 @@ class SolveCommand : public Command {
     options.time_limit_s = run_.time_limit_s;
     options.max_unexecuted = run_.max_unexecuted;
     options.avoid_failed_attempts = !run_.repeat_failures;
+    options.remember_cost_to_go = !run_.forget_visited;
     options.failure_cost = run_.failure_cost;
+    options.min_probability = run_.min_probability;
     options.seed = common.seed_given ? common.seed : task.seed;
     options.record_logs = !png_.empty();
     // HFVC synthesis backend: --solver, else the task's `solver`.
@@ -91,6 +93,8 @@ class SolveCommand : public Command {
       nlohmann::json j = solve_json(task, method_, r);
       j["seed"] = options.seed;  // what reproduces the run, with the task file and the build
       j["failure_cost"] = to_string(options.failure_cost);
+      j["remember_cost_to_go"] = options.remember_cost_to_go;
+      j["min_probability"] = options.min_probability;
       write_json_file(common.json_path, j);
     }
     return r.success ? kExitOk : kExitTaskFailed;

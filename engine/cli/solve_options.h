@@ -23,7 +23,10 @@ struct SolveRunOptions {
   int max_unexecuted = 10;  // --max-unexecuted (SolveOptions::max_unexecuted)
   // --repeat-failures: no FailedAttempts memory (the reference's loop)
   bool repeat_failures = false;
-  FailureCost failure_cost = FailureCost::kReference;  // --failure-cost
+  // --forget-visited: no RTA* cost-to-go memory across the loop's planning calls
+  bool forget_visited = false;
+  FailureCost failure_cost = FailureCost::kReference;         // --failure-cost
+  double min_probability = PlannerOptions{}.min_probability;  // --min-probability
 };
 
 inline void add_model_options(CLI::App& app, SolveRunOptions* o) {
@@ -48,6 +51,10 @@ inline void add_failure_cost_option(CLI::App& app, SolveRunOptions* o) {
          "the default) or stay-put ((1-p)*(D(parent,goal)+D(parent,child)))")
       ->check(
           CLI::IsMember({to_string(FailureCost::kReference), to_string(FailureCost::kStayPut)}));
+  app.add_option("--min-probability", o->min_probability,
+                 "Actions the scorer gives a lower probability are not planned (default 0.05; 0 "
+                 "keeps all, as the reference)")
+      ->check(CLI::Range(0.0, 1.0));
 }
 
 inline void add_run_limit_options(CLI::App& app, SolveRunOptions* o) {
@@ -65,6 +72,9 @@ inline void add_run_limit_options(CLI::App& app, SolveRunOptions* o) {
   app.add_flag("--repeat-failures", o->repeat_failures,
                "Let the planner choose again an action that was just executed from the same "
                "perceived pose without moving the object (off by default)");
+  app.add_flag("--forget-visited", o->forget_visited,
+               "Plan from every state as if it were new: no Real-time A* memory of the "
+               "cost-to-go at states the loop has left (remembered by default)");
   add_failure_cost_option(app, o);
 }
 
@@ -78,8 +88,11 @@ inline std::vector<std::string> solve_arguments(const SolveRunOptions& o) {
   args.insert(args.end(), {"--time-limit", std::to_string(o.time_limit_s)});
   args.insert(args.end(), {"--max-unexecuted", std::to_string(o.max_unexecuted)});
   if (o.repeat_failures) args.push_back("--repeat-failures");
+  if (o.forget_visited) args.push_back("--forget-visited");
   if (o.failure_cost != FailureCost::kReference)
     args.insert(args.end(), {"--failure-cost", to_string(o.failure_cost)});
+  if (o.min_probability != PlannerOptions{}.min_probability)
+    args.insert(args.end(), {"--min-probability", std::to_string(o.min_probability)});
   return args;
 }
 

@@ -4,11 +4,13 @@
 // status and a reason, never an exception. Registry by name (like OMPL's planners): a new
 // planner is one file plus one line in planner.cpp.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "engine/planner/action.h"
 #include "engine/planner/action_generator.h"
+#include "engine/planner/cost_to_go_memory.h"
 #include "engine/planner/failed_attempts.h"
 #include "engine/planner/goal_test.h"
 #include "engine/planner/planning_state.h"
@@ -45,6 +47,12 @@ struct PlannerOptions {
   // were picked) up to 9 times in a row. Successors closer than this to their parent are dropped.
   double min_motion = 0.005;               // m (within both: motionless)
   double min_rotation = 3.0 * M_PI / 180;  // rad
+  // An action the scorer gives less than this is no successor. The reference's failure cost
+  // charges a hopeless action only 1, less than the distance of every likely move when the goal
+  // is far, so `ours` executed top and side pivots at p = 0.00-0.01 up to eight times in a row
+  // (docs/planning.md, 2026-12-22); the shipped model's held-out positives below p = 0.2 are
+  // 1-13 %. 0 keeps every action (the reference).
+  double min_probability = 0.05;
   // When every node within max_depth has been expanded and none reaches the goal, return the
   // path to the best node (status depth_limited) instead of nothing (no_plan), as real-time
   // search commits to a first action whenever it has one. Off: on the 100-task suite it left
@@ -81,7 +89,13 @@ struct PlanResult {
   int reused = 0;       // expansions at a pose already expanded: the successors were reused
   long excluded = 0;    // start actions left out as already tried (PlanningProblem::tried_at_start)
   long motionless = 0;  // successors dropped because they leave the object where it is
+  long unlikely = 0;    // successors dropped because p < PlannerOptions::min_probability
   double best_p = 0;    // largest p among the root's successors
+  // RTA*'s value of the start: the second-best f over the root's successors, each successor
+  // valued by the smallest f generated below it (the best one's when it is the only one);
+  // empty when the root had none. The loop stores it in its CostToGoMemory.
+  std::optional<double> start_value;
+  long remembered = 0;  // successors whose heuristic used a remembered cost-to-go
   double time_s = 0;
 };
 
@@ -95,6 +109,9 @@ struct PlanningProblem {
   // Actions already executed from this very state without moving the object (the loop's
   // FailedAttempts): the start node does not offer them again.
   std::vector<AttemptSignature> tried_at_start;
+  // Cost-to-go learned at states the loop has left (RTA*): a successor at such a state uses
+  // max(D(child, goal), remembered) as its distance in the heuristic. Null: none.
+  const CostToGoMemory* visited = nullptr;
 };
 
 class Planner {

@@ -85,6 +85,7 @@ MethodSetup make_method_setup(const TaskProblem& task, const SolveOptions& optio
   s.planner_options.max_depth = task.planner.max_depth;
   s.planner_options.softmax_temperature = options.softmax_temperature;
   s.planner_options.failure_cost = options.failure_cost;
+  s.planner_options.min_probability = options.min_probability;
   return s;
 }
 
@@ -121,6 +122,7 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
 
   World world(task_world_spec(task));
   FailedAttempts tried;
+  CostToGoMemory visited(task.object.primitive);
   for (int round = 0;; ++round) {
     const Pose true_pose = world.object_pose();
     if (result.plan_length >= options.max_actions) {
@@ -151,6 +153,7 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
     PlanningProblem problem = planning_problem(setup, task, seen.state, generator);
     tried.observe(seen.state.pose);
     if (options.avoid_failed_attempts) problem.tried_at_start = tried.at_current_pose();
+    if (options.remember_cost_to_go) problem.visited = &visited;
     if (problem.goal.reached(seen.state.pose)) {
       result.message = "the perceived object passes the goal test";
       break;
@@ -158,6 +161,8 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
     po.seed = planning_seed(options.seed, round);
     const PlanResult plan = setup.planner->plan(problem, po);
     result.plan_time_s += plan.time_s;
+    if (options.remember_cost_to_go && plan.start_value)
+      visited.raise(seen.state.pose, *plan.start_value);
     PlanRecord pr{round,
                   plan.status,
                   plan.message,
@@ -170,12 +175,14 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
                   plan.steps.empty() ? 0.0 : plan.steps[0].p,
                   plan.time_s,
                   seen.errors.position_mm,
-                  seen.errors.rotation_deg};
+                  seen.errors.rotation_deg,
+                  plan.remembered};
     result.plans.push_back(pr);
     say(fmt("  plan      %.2f s, ", plan.time_s) + std::to_string(plan.expansions) +
         " nodes expanded, " + std::to_string(plan.generated) + " parameters, " +
         std::to_string(plan.kept) + " kept" +
         (plan.excluded ? ", " + std::to_string(plan.excluded) + " already tried here" : "") +
+        (plan.remembered ? ", " + std::to_string(plan.remembered) + " at states left before" : "") +
         ", best p " + fmt("%.2f", plan.best_p) + ": " + to_string(plan.status) + " (" +
         plan.message + ")");
     if (plan.steps.empty()) {

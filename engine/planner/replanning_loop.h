@@ -30,12 +30,17 @@ struct SolveOptions {
   int max_unexecuted = 10;
   double time_limit_s = 900;  // wall clock for the whole loop (checked between actions)
   double softmax_temperature = 0.1;
-  FailureCost failure_cost = FailureCost::kReference;  // PlannerOptions::failure_cost
+  FailureCost failure_cost = FailureCost::kReference;         // PlannerOptions::failure_cost
+  double min_probability = PlannerOptions{}.min_probability;  // PlannerOptions::min_probability
   uint64_t seed = 0;
   bool record_logs = false;  // keep each execution's log (for --png)
   // Do not re-plan an action that was just executed from the same (perceived) pose without
   // moving the object (engine/planner/failed_attempts.h); false = the reference's loop.
   bool avoid_failed_attempts = true;
+  // RTA*'s learning across the loop (engine/planner/cost_to_go_memory.h): every state the loop
+  // plans from keeps the search's second-best f, which later searches use when they reach it
+  // again; false = plan from every state as if it were new.
+  bool remember_cost_to_go = true;
   SkillOptions skill;  // execution (HFVC solver, gains, ...)
 };
 
@@ -62,6 +67,7 @@ struct PlanRecord {
   int length = 0;
   double best_p = 0, first_p = 0, time_s = 0;
   double perception_position_error_mm = 0, perception_rotation_error_deg = 0;
+  long remembered = 0;  // successors valued by the loop's remembered cost-to-go (RTA*)
 };
 
 enum class SolveStatus { kSolved, kNotSolved, kSetupError };

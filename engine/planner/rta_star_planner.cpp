@@ -28,6 +28,7 @@ using Clock = std::chrono::steady_clock;
 struct Node {
   int parent = -1;
   int depth = 0;
+  int first = -1;  // the root's successor this node descends from (itself at depth 1)
   PlanningState state;
   PlannedStep step;  // the incoming action (unused at the root)
   double g = 0, h = 0;
@@ -47,8 +48,9 @@ class RtaStarPlanner : public Planner {
     PlanResult result;
     nodes_.clear();
     successors_.clear();  // per planning call: the start's primitive and goal change
-    nodes_.push_back({-1, 0, problem.start, {}, 0, problem.goal.distance(problem.start.pose)});
+    nodes_.push_back({-1, 0, -1, problem.start, {}, 0, problem.goal.distance(problem.start.pose)});
     auto finish = [&](PlanStatus status, std::string message, int node) {
+      result.start_value = start_value();
       result.status = status;
       result.message = std::move(message);
       if (node >= 0) result.steps = path_to(node);
@@ -156,21 +158,53 @@ class RtaStarPlanner : public Planner {
         ++result->motionless;
         continue;
       }
+      if (p[i] < options.min_probability) {
+        ++result->unlikely;
+        continue;
+      }
       Node child;
       child.parent = id;
       child.depth = nodes_[id].depth + 1;
+      child.first = id == 0 ? static_cast<int>(nodes_.size()) : nodes_[id].first;
       child.state = moved_state(state, poses[i]);
       child.step = {kept[i], p[i], poses[i]};
       const double d = pose_distance(state.pose, poses[i]);
       child.g = nodes_[id].g + d;
       const double fail = options.failure_cost == FailureCost::kStayPut ? parent_to_goal + d : 1.0;
-      child.h = p[i] * problem.goal.distance(poses[i]) + (1 - p[i]) * fail;
+      child.h = p[i] * distance_to_go(problem, poses[i], result) + (1 - p[i]) * fail;
       if (id == 0) result->best_p = std::max(result->best_p, p[i]);
       children.push_back(static_cast<int>(nodes_.size()));
       nodes_.push_back(std::move(child));
     }
     result->kept += static_cast<long>(children.size());
     return children;
+  }
+
+  // D(pose, goal), or the cost-to-go remembered for that state when larger (RTA*).
+  static double distance_to_go(const PlanningProblem& problem, const Pose& pose,
+                               PlanResult* result) {
+    const double d = problem.goal.distance(pose);
+    if (!problem.visited) return d;
+    const std::optional<double> v = problem.visited->lookup(pose);
+    if (!v || *v <= d) return d;
+    ++result->remembered;
+    return *v;
+  }
+
+  // RTA*: each root successor is worth the smallest f generated below it; the start is worth
+  // the second best of those (the best when there is only one).
+  std::optional<double> start_value() const {
+    std::map<int, double> best;  // root successor -> smallest f below it
+    for (size_t n = 1; n < nodes_.size(); ++n) {
+      const Node& node = nodes_[n];
+      auto [it, fresh] = best.emplace(node.first, node.f());
+      if (!fresh) it->second = std::min(it->second, node.f());
+    }
+    if (best.empty()) return std::nullopt;
+    std::vector<double> v;
+    for (const auto& [first, f] : best) v.push_back(f);
+    std::sort(v.begin(), v.end());
+    return v.size() > 1 ? v[1] : v[0];
   }
 
   static bool score(const PlanningProblem& problem, const PlanningState& state,

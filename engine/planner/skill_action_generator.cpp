@@ -2,14 +2,21 @@
 // actions: the goal as an extra pick-and-place placement, and, when the goal is one HFVC step
 // away (same stable pose, no farther than the object's own subgoal steps), the goal as an HFVC
 // subgoal through every feasible contact. Without them the fixed subgoal grid would almost
-// never land within the goal tolerance (1.5 cm, 10 deg).
+// never land within the goal tolerance (1.5 cm, 10 deg). When the goal is farther, two HFVC
+// subgoals head for it (GoalStepLimits): one step along the straight line to it, turning
+// towards its yaw by at most a planar rotation, and the turn alone in place; the grid offers
+// only axis-aligned steps, each with a turn of exactly 0 or 30 deg.
 #include "engine/planner/skill_action_generator.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <set>
 
+#include "engine/skills/subgoals.h"
 #include "engine/task_world.h"
 #include "geometry/primitive.h"
+#include "geometry/symmetry.h"
 
 namespace shelfplan {
 namespace {
@@ -17,7 +24,22 @@ namespace {
 struct GoalStepLimits {
   double max_translation_factor = 1.5;      // x the object's largest world bounding-box extent
   double max_rotation = 35.0 * M_PI / 180;  // rad (the planar subgoals rotate by 30 deg)
+  // Steps towards a goal farther than that: at most the extent (the grid's step) and the
+  // planar rotation; a turn in place only when the goal's yaw is more than `min_turn` away.
+  bool steps_towards_goal = true;
+  double step_factor = 1.0;                  // x the largest world bounding-box extent
+  double step_rotation = 30.0 * M_PI / 180;  // rad
+  double min_turn = 10.0 * M_PI / 180;       // rad (the goal tolerance)
 };
+
+// The yaw (about world z) that turns `from` onto the nearest orientation equivalent to `goal`
+// under the primitive's symmetries; 0 for an upright cylinder.
+double yaw_towards(const Primitive& primitive, const Pose& from, const Pose& goal) {
+  if (is_upright_cylinder(primitive, from)) return 0;
+  const PoseError e = symmetric_pose_error(primitive, from, goal);
+  const Eigen::Matrix3d R = goal.linear() * e.best_symmetry * from.linear().transpose();
+  return std::atan2(R(1, 0), R(0, 0));
+}
 
 class SkillActionGenerator : public ActionGenerator {
  public:
@@ -39,6 +61,7 @@ class SkillActionGenerator : public ActionGenerator {
                : !skills.pick_place ? SkillSelection::kHfvc
                                     : SkillSelection::kAll;
     o.pick_place.extra_placements = {goal};
+    if (skills.hfvc) o.hfvc.extra_subgoals = steps_towards(ctx, goal);
     ParameterSet set = generate_parameters(ctx, o);
     if (set.status != ParameterStatus::kOk) return {};
     std::vector<Action> out = std::move(set.parameters);
@@ -47,15 +70,50 @@ class SkillActionGenerator : public ActionGenerator {
   }
 
  private:
-  void add_goal_hfvc(const SkillContext& ctx, const Pose& goal, int subgoal_index,
-                     std::vector<Action>* out) const {
-    if (changes_stable_pose(ctx.object_pose, goal, options_.types)) return;
+  // Within one step of the goal (same stable pose): the goal itself, added by add_goal_hfvc.
+  bool goal_one_step_away(const SkillContext& ctx, const Pose& goal) const {
+    if (changes_stable_pose(ctx.object_pose, goal, options_.types)) return false;
     Eigen::Vector3d lo, hi;
     world_bounds(ctx.primitive, ctx.object_pose, &lo, &hi);
     const double step = limits_.max_translation_factor * (hi - lo).head<2>().maxCoeff();
-    if ((goal.translation() - ctx.object_pose.translation()).norm() > step) return;
-    if (rotation_angle(ctx.object_pose.linear().transpose() * goal.linear()) > limits_.max_rotation)
-      return;
+    return (goal.translation() - ctx.object_pose.translation()).norm() <= step &&
+           rotation_angle(ctx.object_pose.linear().transpose() * goal.linear()) <=
+               limits_.max_rotation;
+  }
+
+  // HFVC subgoals towards a goal in the same stable pose that is more than one step away: a
+  // straight step with a bounded turn, and the turn in place. Fitted into the shelf by the
+  // generator like its own subgoals.
+  std::vector<Pose> steps_towards(const SkillContext& ctx, const Pose& goal) const {
+    const Pose& T = ctx.object_pose;
+    if (!limits_.steps_towards_goal || changes_stable_pose(T, goal, options_.types) ||
+        goal_one_step_away(ctx, goal))
+      return {};
+    Eigen::Vector3d lo, hi;
+    world_bounds(ctx.primitive, T, &lo, &hi);
+    const double reach = limits_.step_factor * (hi - lo).head<2>().maxCoeff();
+    Eigen::Vector3d d = goal.translation() - T.translation();
+    d.z() = 0;
+    if (d.norm() > reach) d *= reach / d.norm();
+    const double yaw = std::clamp(yaw_towards(ctx.primitive, T, goal), -limits_.step_rotation,
+                                  limits_.step_rotation);
+    const Eigen::Matrix3d turn = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).matrix();
+    std::vector<Pose> out;
+    Pose step = T;
+    step.translation() += d;
+    step.linear() = turn * T.linear();
+    out.push_back(step);
+    if (std::abs(yaw) > limits_.min_turn) {
+      Pose in_place = T;
+      in_place.linear() = turn * T.linear();
+      out.push_back(in_place);
+    }
+    return out;
+  }
+
+  void add_goal_hfvc(const SkillContext& ctx, const Pose& goal, int subgoal_index,
+                     std::vector<Action>* out) const {
+    if (!goal_one_step_away(ctx, goal)) return;
     std::set<int> contacts;
     const size_t n = out->size();
     for (size_t i = 0; i < n; ++i) {

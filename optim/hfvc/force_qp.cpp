@@ -48,7 +48,10 @@ QpData build(const ForceQpProblem& pr, const ForceQpOptions& o, bool elastic,
   const bool outer = elastic && o.cone_model == ConeModel::kSecondOrder;
   const int sides = outer ? o.elastic_outer_sides : pyramid ? o.pyramid_sides : 0;
   const bool bounded = K > 0 && std::isfinite(o.max_acceleration);
-  const int m = 12 + (pyramid ? sides * cone_contacts : 0) + (bounded ? 1 : 0);
+  const bool bound_linear = K > 0 && std::isfinite(o.max_linear_acceleration);
+  const bool bound_angular = K > 0 && std::isfinite(o.max_angular_acceleration);
+  const int part_rows = 3 * ((bound_linear ? 1 : 0) + (bound_angular ? 1 : 0));
+  const int m = 12 + (pyramid ? sides * cone_contacts : 0) + part_rows + (bounded ? 1 : 0);
   // The cost is ½‖λ − λ^des‖² (same minimiser as ‖λ − λ^des‖²): P = I on the forces, which is
   // exactly the initial Hessian of quasi-Newton backends such as SLSQP, so they converge in a
   // few iterations instead of learning a factor of 2.
@@ -145,6 +148,17 @@ QpData build(const ForceQpProblem& pr, const ForceQpOptions& o, bool elastic,
     qp.lb(L.weights + k) = 0;
     qp.P(L.weights + k, L.weights + k) = w_reg;
   }
+  // Rows after the cones: −bound ≤ (Σ w_k g_k)_i ≤ bound per bounded component.
+  int part_row = cone_row;
+  auto bound_part = [&](int first, double bound) {
+    for (int i = first; i < first + 3; ++i, ++part_row) {
+      for (int k = 0; k < K; ++k) qp.A(part_row, L.weights + k) = pr.generators[k](i);
+      qp.l(part_row) = -bound;
+      qp.u(part_row) = bound;
+    }
+  };
+  if (bound_linear) bound_part(0, o.max_linear_acceleration);
+  if (bound_angular) bound_part(3, o.max_angular_acceleration);
   if (bounded) {  // the last row: Σ w_k ≤ max_acceleration
     qp.A.block(m - 1, L.weights, 1, K).setOnes();
     qp.l(m - 1) = -kInf;

@@ -39,6 +39,12 @@ struct ForceQpOptions {
   // mixed; the g_k are unit and within acceleration_half_angle of v̂, so the bound is tight to
   // a factor cos(half angle)).
   double max_acceleration = std::numeric_limits<double>::infinity();
+  // Per-part bounds, off by default: |a_i| ≤ max_linear_acceleration (m/s²) on each of the three
+  // translational components of a in O, |a_i| ≤ max_angular_acceleration (rad/s²) on each
+  // rotational one. Unlike the 6-vector bound they do not mix units, so the turn of a pivot can
+  // be held near quasi-static without also holding a push's translation.
+  double max_linear_acceleration = std::numeric_limits<double>::infinity();
+  double max_angular_acceleration = std::numeric_limits<double>::infinity();
   double weight_regularisation = 1e-6;  // ½ε‖w‖² on the acceleration-cone weights
   double eta_regularisation = 1e-6;     // ½ε‖η‖² (η is pinned by Tᵀη = J_hᵀλ_h)
   double elastic_weight = 1e-8;         // weight of the original cost in the elastic QP

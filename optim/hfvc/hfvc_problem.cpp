@@ -88,10 +88,15 @@ void read_options(const YamlMap& m, HfvcOptions* o) {
       m.number_or("angular_weight", o->velocity.angular_weight, {1e-3, 1e3});
   o->force.max_acceleration =
       m.number_or("max_acceleration", o->force.max_acceleration, Range::positive());
+  o->force.max_linear_acceleration =
+      m.number_or("max_linear_acceleration", o->force.max_linear_acceleration, Range::positive());
+  o->force.max_angular_acceleration =
+      m.number_or("max_angular_acceleration", o->force.max_angular_acceleration, Range::positive());
   m.finish();
 }
 
-HfvcProblemFile from_document(const YamlDocument& doc, const std::vector<std::string>& known_solvers) {
+HfvcProblemFile from_document(const YamlDocument& doc,
+                              const std::vector<std::string>& known_solvers) {
   const YamlMap root(doc.root, doc.file, "");
   HfvcProblemFile f;
   f.file = doc.file;
@@ -128,8 +133,8 @@ HfvcProblemFile from_document(const YamlDocument& doc, const std::vector<std::st
   }
   if (root.has("solver")) {
     const std::string s = root.string("solver");
-    if (s != "auto" && std::find(known_solvers.begin(), known_solvers.end(), s) ==
-                           known_solvers.end()) {
+    if (s != "auto" &&
+        std::find(known_solvers.begin(), known_solvers.end(), s) == known_solvers.end()) {
       std::string names;
       for (const std::string& n : known_solvers) names += (names.empty() ? "" : ", ") + n;
       root.fail("solver", "unknown solver '" + s + "' (known: " + names + ")");

@@ -80,5 +80,50 @@ TEST(PlannerWithSkills, PickPlaceOnlyGeneratesNoHfvcAndTheSamePickPlace) {
   }
 }
 
+// A goal two steps away, diagonally and turned by 60 deg: besides the grid's axis-aligned steps
+// the successor function offers HFVC actions one step (the object's extent) along the straight
+// line to the goal, turned 30 deg towards its yaw, and the 30 deg turn in place.
+TEST(PlannerWithSkills, OffersStepsTowardsAFarGoal) {
+  const TaskProblem task = parse_task_problem(R"(name: two-steps
+shelf:
+  type: full
+object:
+  catalogue: cracker_box
+  scale: [0.8, 0.8, 0.8]
+start:
+  position: [-0.12, -0.1]
+  stable_pose: z-
+goal:
+  position: [0.08, 0.05]
+  yaw_deg: 60
+  stable_pose: z-
+solver: shelfplan-gi
+seed: 3
+)",
+                                              "two_steps.yaml");
+  const PerceivedState seen = perceive_state(task, task.start, 1);
+  ASSERT_TRUE(seen.ok) << seen.message;
+  const Pose& T = seen.state.pose;
+  const Pose goal = goal_in_perceived_frame(task.object.primitive, task.goal, seen.state.primitive);
+  const std::vector<Action> actions =
+      make_skill_action_generator(task)->generate(seen.state, goal, {});
+  Eigen::Vector3d lo, hi;
+  world_bounds(seen.state.primitive, T, &lo, &hi);
+  Eigen::Vector3d d = goal.translation() - T.translation();
+  d.z() = 0;
+  const Eigen::Vector3d step = T.translation() + (hi - lo).head<2>().maxCoeff() * d.normalized();
+  const Eigen::Matrix3d turned =
+      Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitZ()).matrix() * T.linear();
+  int along = 0, in_place = 0;
+  for (const Action& a : actions) {
+    if (a.kind != SkillKind::kHfvc) continue;
+    if (rotation_angle(a.subgoal.linear() * turned.transpose()) > 1e-3) continue;
+    if ((a.subgoal.translation() - step).head<2>().norm() < 1e-3) ++along;
+    if ((a.subgoal.translation() - T.translation()).head<2>().norm() < 1e-3) ++in_place;
+  }
+  EXPECT_GT(along, 0);
+  EXPECT_GT(in_place, 0);
+}
+
 }  // namespace
 }  // namespace shelfplan

@@ -165,6 +165,7 @@ TEST(Planner, ActionsThatDoNotMoveTheObjectAreNoSuccessors) {
   Fixture f(gen, scorer, make_pose({0.5, 0.5, 0.05}));  // far: the budget runs out first
   PlannerOptions o;
   o.max_expansions = 3;
+  o.min_probability = 0;  // the only moves are contact-0's (p = 0)
   const PlanResult r = f.planner->plan(f.problem, o);
   ASSERT_EQ(r.status, PlanStatus::kBudgetExhausted) << r.message;
   ASSERT_FALSE(r.steps.empty());
@@ -227,6 +228,7 @@ PlanResult plan_whole_tree(const GridGenerator& gen, int depth, bool commit = fa
   o.max_depth = depth;
   o.max_expansions = 100;
   o.commit_when_depth_limited = commit;
+  o.min_probability = 0;  // the whole tree, contact-0's p = 0 actions included
   return f.planner->plan(f.problem, o);
 }
 
@@ -310,6 +312,75 @@ TEST(Planner, StayPutFailureCostPrefersProgressOverLikelihood) {
   ASSERT_EQ(stay.steps.size(), 1u);
   EXPECT_NEAR(stay.steps[0].predicted.translation().x(), 0.05, 1e-9);
   EXPECT_DOUBLE_EQ(stay.steps[0].p, 0.5);
+}
+
+class CertainScorer : public Scorer {
+ public:
+  std::string name() const override { return "certain"; }
+  ScoreResult score(const PlanningState&, const std::vector<Action>& actions) override {
+    return {true, "", std::vector<double>(actions.size(), 1.0)};
+  }
+};
+
+// RTA*: one expansion towards a goal 30 cm along +x. Without memory the +x move wins (f = 0.05 +
+// 0.25) and the start is worth the second-best f, a sideways move's 0.05 + |(0.3, 0.05)|. When
+// the loop remembers that the state 5 cm along +x cost 1.0 to go on from, a sideways move wins.
+TEST(Planner, RememberedCostToGoSteersAwayFromAStateLeftBefore) {
+  GridGenerator gen(0.05, 1, false);
+  CertainScorer scorer;
+  Fixture f(gen, scorer, make_pose({0.3, 0, 0.05}));
+  PlannerOptions o;
+  o.max_expansions = 1;
+  const PlanResult fresh = f.planner->plan(f.problem, o);
+  ASSERT_EQ(fresh.steps.size(), 1u) << fresh.message;
+  EXPECT_NEAR(fresh.steps[0].predicted.translation().x(), 0.05, 1e-9);
+  EXPECT_EQ(fresh.remembered, 0);
+  ASSERT_TRUE(fresh.start_value);
+  EXPECT_NEAR(*fresh.start_value, 0.05 + std::hypot(0.3, 0.05), 1e-9);
+
+  CostToGoMemory visited(f.problem.start.primitive);
+  visited.raise(make_pose({0.05, 0, 0.05}), 1.0);
+  f.problem.visited = &visited;
+  const PlanResult steered = f.planner->plan(f.problem, o);
+  ASSERT_EQ(steered.steps.size(), 1u) << steered.message;
+  EXPECT_NEAR(steered.steps[0].predicted.translation().x(), 0, 1e-9);
+  EXPECT_NEAR(std::abs(steered.steps[0].predicted.translation().y()), 0.05, 1e-9);
+  EXPECT_EQ(steered.remembered, 1);
+}
+
+// A remembered value below the heuristic's distance changes nothing (values are lower bounds on
+// what is left, the larger one counts).
+TEST(Planner, RememberedCostToGoBelowTheDistanceIsIgnored) {
+  GridGenerator gen(0.05, 1, false);
+  CertainScorer scorer;
+  Fixture f(gen, scorer, make_pose({0.3, 0, 0.05}));
+  CostToGoMemory visited(f.problem.start.primitive);
+  visited.raise(make_pose({0.05, 0, 0.05}), 0.1);  // D to the goal is 0.25
+  f.problem.visited = &visited;
+  PlannerOptions o;
+  o.max_expansions = 1;
+  const PlanResult r = f.planner->plan(f.problem, o);
+  ASSERT_EQ(r.steps.size(), 1u) << r.message;
+  EXPECT_NEAR(r.steps[0].predicted.translation().x(), 0.05, 1e-9);
+  EXPECT_EQ(r.remembered, 0);
+}
+
+// contact-0 parameters get p = 0 from the label scorer. With one contact per subgoal they are
+// the only actions: below PlannerOptions::min_probability they are no successors, so nothing is
+// planned; with the floor at 0 (the reference) the search goes on through them.
+TEST(Planner, HopelessActionsAreNoSuccessors) {
+  GridGenerator gen(0.05, 1, false);
+  LabelScorer scorer;
+  Fixture f(gen, scorer, make_pose({0.1, 0, 0.05}));
+  const PlanResult floor = f.planner->plan(f.problem, {});
+  EXPECT_EQ(floor.status, PlanStatus::kNoPlan) << floor.message;
+  EXPECT_TRUE(floor.steps.empty());
+  EXPECT_EQ(floor.unlikely, 4);
+  PlannerOptions o;
+  o.min_probability = 0;
+  const PlanResult all = f.planner->plan(f.problem, o);
+  EXPECT_EQ(all.unlikely, 0);
+  EXPECT_FALSE(all.steps.empty()) << all.message;
 }
 
 TEST(Planner, FailureCostNamesRoundTrip) {

@@ -134,5 +134,32 @@ TEST(HfvcAcceleration, OptionalBoundCapsTheAcceleration) {
   }
 }
 
+// The per-part bounds hold each component of a in O, and only the part they name: bounding the
+// turn leaves the translation free and the other way round.
+TEST(HfvcAcceleration, PerPartBoundsHoldTheirComponentsOnly) {
+  HfvcProblemFile f = problem("box_pivot_wall");
+  f.problem.env_friction = 0.1;
+  const HfvcCommand free_a = synthesize(f);
+  ASSERT_TRUE(free_a.ok()) << free_a.message;
+  const double turn = free_a.acceleration.tail<3>().lpNorm<Eigen::Infinity>();
+  ASSERT_GT(turn, 0.1);
+  const double bound = 0.1 * turn;
+  f.options.force.max_angular_acceleration = bound;
+  const HfvcCommand held = synthesize(f);
+  std::printf("  free: |alpha|inf = %.3g; held to %.3g: %s\n", turn, bound, to_string(held.status));
+  if (held.ok()) {
+    EXPECT_LE(held.acceleration.tail<3>().lpNorm<Eigen::Infinity>(), bound * (1 + 1e-6));
+  } else {
+    EXPECT_EQ(held.status, HfvcStatus::kInfeasibleForce) << held.message;
+  }
+  // A bound on the translation far above what the free solution uses changes nothing.
+  f.options.force.max_angular_acceleration = std::numeric_limits<double>::infinity();
+  f.options.force.max_linear_acceleration =
+      10 * free_a.acceleration.head<3>().lpNorm<Eigen::Infinity>() + 1;
+  const HfvcCommand loose = synthesize(f);
+  ASSERT_TRUE(loose.ok()) << loose.message;
+  EXPECT_NEAR(loose.eta_f.norm(), free_a.eta_f.norm(), 1e-6);
+}
+
 }  // namespace
 }  // namespace shelfplan
