@@ -26,7 +26,6 @@ struct GoalStepLimits {
   double max_rotation = 35.0 * M_PI / 180;  // rad (the planar subgoals rotate by 30 deg)
   // Steps towards a goal farther than that: at most the extent (the grid's step) and the
   // planar rotation; a turn in place only when the goal's yaw is more than `min_turn` away.
-  bool steps_towards_goal = true;
   double step_factor = 1.0;                  // x the largest world bounding-box extent
   double step_rotation = 30.0 * M_PI / 180;  // rad
   double min_turn = 10.0 * M_PI / 180;       // rad (the goal tolerance)
@@ -70,12 +69,17 @@ class SkillActionGenerator : public ActionGenerator {
   }
 
  private:
+  // The object's largest horizontal world bounding-box extent: the grid's translation step.
+  static double largest_extent(const SkillContext& ctx) {
+    Eigen::Vector3d lo, hi;
+    world_bounds(ctx.primitive, ctx.object_pose, &lo, &hi);
+    return (hi - lo).head<2>().maxCoeff();
+  }
+
   // Within one step of the goal (same stable pose): the goal itself, added by add_goal_hfvc.
   bool goal_one_step_away(const SkillContext& ctx, const Pose& goal) const {
     if (changes_stable_pose(ctx.object_pose, goal, options_.types)) return false;
-    Eigen::Vector3d lo, hi;
-    world_bounds(ctx.primitive, ctx.object_pose, &lo, &hi);
-    const double step = limits_.max_translation_factor * (hi - lo).head<2>().maxCoeff();
+    const double step = limits_.max_translation_factor * largest_extent(ctx);
     return (goal.translation() - ctx.object_pose.translation()).norm() <= step &&
            rotation_angle(ctx.object_pose.linear().transpose() * goal.linear()) <=
                limits_.max_rotation;
@@ -86,12 +90,8 @@ class SkillActionGenerator : public ActionGenerator {
   // generator like its own subgoals.
   std::vector<Pose> steps_towards(const SkillContext& ctx, const Pose& goal) const {
     const Pose& T = ctx.object_pose;
-    if (!limits_.steps_towards_goal || changes_stable_pose(T, goal, options_.types) ||
-        goal_one_step_away(ctx, goal))
-      return {};
-    Eigen::Vector3d lo, hi;
-    world_bounds(ctx.primitive, T, &lo, &hi);
-    const double reach = limits_.step_factor * (hi - lo).head<2>().maxCoeff();
+    if (changes_stable_pose(T, goal, options_.types) || goal_one_step_away(ctx, goal)) return {};
+    const double reach = limits_.step_factor * largest_extent(ctx);
     Eigen::Vector3d d = goal.translation() - T.translation();
     d.z() = 0;
     if (d.norm() > reach) d *= reach / d.norm();

@@ -1,7 +1,9 @@
 // The planner with the real successor function (engine/skills generate_parameters at the
-// perceived state) on a task whose goal is one obvious step away: a box in the middle of the
-// shelf, the goal 6 cm to the side in the same stable pose.
+// perceived state) on cracker-box tasks: a goal one obvious step away (6 cm to the side, same
+// stable pose), and one two steps away, for the steps towards it.
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "engine/planner/goal_frame.h"
 #include "engine/planner/perceive_state.h"
@@ -13,24 +15,25 @@
 namespace shelfplan {
 namespace {
 
-const char* kTask = R"(name: one-step
+// A cracker box (0.8 scale) standing on the full shelf from `start` to `goal` (task-file text).
+TaskProblem cracker_box_task(const std::string& start, const std::string& goal) {
+  return parse_task_problem(R"(name: cracker-box
 shelf:
   type: full
 object:
   catalogue: cracker_box
   scale: [0.8, 0.8, 0.8]
-start:
-  position: [0.0, 0.0]
-  stable_pose: z-
-goal:
-  position: [0.0, -0.06]
-  stable_pose: z-
+start: )" + start + R"(
+goal: )" + goal + R"(
 solver: shelfplan-gi
 seed: 3
-)";
+)",
+                            "cracker_box.yaml");
+}
 
 TEST(PlannerWithSkills, FindsTheObviousOneStepPlan) {
-  const TaskProblem task = parse_task_problem(kTask, "one_step.yaml");
+  const TaskProblem task = cracker_box_task("{position: [0.0, 0.0], stable_pose: z-}",
+                                            "{position: [0.0, -0.06], stable_pose: z-}");
   const PerceivedState seen = perceive_state(task, task.start, 1);
   ASSERT_TRUE(seen.ok) << seen.message;
   const std::unique_ptr<ActionGenerator> generator = make_skill_action_generator(task);
@@ -84,23 +87,9 @@ TEST(PlannerWithSkills, PickPlaceOnlyGeneratesNoHfvcAndTheSamePickPlace) {
 // the successor function offers HFVC actions one step (the object's extent) along the straight
 // line to the goal, turned 30 deg towards its yaw, and the 30 deg turn in place.
 TEST(PlannerWithSkills, OffersStepsTowardsAFarGoal) {
-  const TaskProblem task = parse_task_problem(R"(name: two-steps
-shelf:
-  type: full
-object:
-  catalogue: cracker_box
-  scale: [0.8, 0.8, 0.8]
-start:
-  position: [-0.12, -0.1]
-  stable_pose: z-
-goal:
-  position: [0.08, 0.05]
-  yaw_deg: 60
-  stable_pose: z-
-solver: shelfplan-gi
-seed: 3
-)",
-                                              "two_steps.yaml");
+  const TaskProblem task =
+      cracker_box_task("{position: [-0.12, -0.1], stable_pose: z-}",
+                       "{position: [0.08, 0.05], yaw_deg: 60, stable_pose: z-}");
   const PerceivedState seen = perceive_state(task, task.start, 1);
   ASSERT_TRUE(seen.ok) << seen.message;
   const Pose& T = seen.state.pose;

@@ -292,22 +292,30 @@ class TowardsGoalIsRiskier : public Scorer {
   }
 };
 
+// One expansion on the one-contact grid, the goal 30 cm along +x.
+struct OneExpansionTowardsX {
+  GridGenerator gen{0.05, 1, false};
+  Fixture f;
+  PlannerOptions options;
+  explicit OneExpansionTowardsX(Scorer& scorer) : f(gen, scorer, make_pose({0.3, 0, 0.05})) {
+    options.max_expansions = 1;
+  }
+  PlanResult plan() { return f.planner->plan(f.problem, options); }
+};
+
 // One expansion, goal 30 cm along +x, the move towards it less likely to succeed (0.5) than
 // the others (0.7). The reference's penalty of 1 for failure outweighs 10 cm of distance, so it
 // commits to a move that does not approach the goal; stay-put (a failure leaves the object
 // where it was) takes the move towards the goal.
 TEST(Planner, StayPutFailureCostPrefersProgressOverLikelihood) {
-  GridGenerator gen(0.05, 1, false);
   TowardsGoalIsRiskier scorer;
-  Fixture f(gen, scorer, make_pose({0.3, 0, 0.05}));
-  PlannerOptions o;
-  o.max_expansions = 1;
-  const PlanResult reference = f.planner->plan(f.problem, o);
+  OneExpansionTowardsX t(scorer);
+  const PlanResult reference = t.plan();
   ASSERT_EQ(reference.status, PlanStatus::kBudgetExhausted) << reference.message;
   ASSERT_EQ(reference.steps.size(), 1u);
   EXPECT_LT(reference.steps[0].predicted.translation().x(), 1e-9);
-  o.failure_cost = FailureCost::kStayPut;
-  const PlanResult stay = f.planner->plan(f.problem, o);
+  t.options.failure_cost = FailureCost::kStayPut;
+  const PlanResult stay = t.plan();
   ASSERT_EQ(stay.status, PlanStatus::kBudgetExhausted) << stay.message;
   ASSERT_EQ(stay.steps.size(), 1u);
   EXPECT_NEAR(stay.steps[0].predicted.translation().x(), 0.05, 1e-9);
@@ -326,22 +334,19 @@ class CertainScorer : public Scorer {
 // 0.25) and the start is worth the second-best f, a sideways move's 0.05 + |(0.3, 0.05)|. When
 // the loop remembers that the state 5 cm along +x cost 1.0 to go on from, a sideways move wins.
 TEST(Planner, RememberedCostToGoSteersAwayFromAStateLeftBefore) {
-  GridGenerator gen(0.05, 1, false);
   CertainScorer scorer;
-  Fixture f(gen, scorer, make_pose({0.3, 0, 0.05}));
-  PlannerOptions o;
-  o.max_expansions = 1;
-  const PlanResult fresh = f.planner->plan(f.problem, o);
+  OneExpansionTowardsX t(scorer);
+  const PlanResult fresh = t.plan();
   ASSERT_EQ(fresh.steps.size(), 1u) << fresh.message;
   EXPECT_NEAR(fresh.steps[0].predicted.translation().x(), 0.05, 1e-9);
   EXPECT_EQ(fresh.remembered, 0);
   ASSERT_TRUE(fresh.start_value);
   EXPECT_NEAR(*fresh.start_value, 0.05 + std::hypot(0.3, 0.05), 1e-9);
 
-  CostToGoMemory visited(f.problem.start.primitive);
+  CostToGoMemory visited(t.f.problem.start.primitive);
   visited.raise(make_pose({0.05, 0, 0.05}), 1.0);
-  f.problem.visited = &visited;
-  const PlanResult steered = f.planner->plan(f.problem, o);
+  t.f.problem.visited = &visited;
+  const PlanResult steered = t.plan();
   ASSERT_EQ(steered.steps.size(), 1u) << steered.message;
   EXPECT_NEAR(steered.steps[0].predicted.translation().x(), 0, 1e-9);
   EXPECT_NEAR(std::abs(steered.steps[0].predicted.translation().y()), 0.05, 1e-9);
@@ -351,15 +356,12 @@ TEST(Planner, RememberedCostToGoSteersAwayFromAStateLeftBefore) {
 // A remembered value below the heuristic's distance changes nothing (values are lower bounds on
 // what is left, the larger one counts).
 TEST(Planner, RememberedCostToGoBelowTheDistanceIsIgnored) {
-  GridGenerator gen(0.05, 1, false);
   CertainScorer scorer;
-  Fixture f(gen, scorer, make_pose({0.3, 0, 0.05}));
-  CostToGoMemory visited(f.problem.start.primitive);
+  OneExpansionTowardsX t(scorer);
+  CostToGoMemory visited(t.f.problem.start.primitive);
   visited.raise(make_pose({0.05, 0, 0.05}), 0.1);  // D to the goal is 0.25
-  f.problem.visited = &visited;
-  PlannerOptions o;
-  o.max_expansions = 1;
-  const PlanResult r = f.planner->plan(f.problem, o);
+  t.f.problem.visited = &visited;
+  const PlanResult r = t.plan();
   ASSERT_EQ(r.steps.size(), 1u) << r.message;
   EXPECT_NEAR(r.steps[0].predicted.translation().x(), 0.05, 1e-9);
   EXPECT_EQ(r.remembered, 0);
