@@ -132,10 +132,7 @@ Outcome execute_hfvc(World& world, const HfvcParameter& p, const SkillOptions& o
     return done();
   }
   const ApproachPlan& plan = approach.plan;
-  run.set_phase("move");
-  if (!run.move_joints(plan.entry)) return done();
-  run.set_phase("enter");
-  if (!run.follow_waypoints(plan.line, o.cartesian_speed)) return done();
+  if (!run.transit(plan)) return done();
 
   // 2. Approach along -normal until the F/T reading shows contact.
   run.set_phase("approach");

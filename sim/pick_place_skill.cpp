@@ -327,10 +327,7 @@ Outcome execute_pick_place(World& world, const PickPlaceParameter& p, const Skil
   // 2. Entry and descent with the fingers open.
   moved = true;
   run.set_fingers(open_cmd);
-  run.set_phase("move");
-  if (!run.move_joints(plan->approach.entry)) return done();
-  run.set_phase("enter");
-  if (!run.follow_waypoints(plan->approach.line, o.cartesian_speed)) return done();
+  if (!run.transit(plan->approach)) return done();
   run.set_phase("descend");
   if (!run.follow_waypoints(plan->descend, pp.carry_speed)) return done();
 

@@ -27,6 +27,12 @@ struct SkillOptions {
   double cartesian_speed = 0.08;    // m/s, straight hand moves
   double collision_margin = 0.005;  // m, planning clearance robot-shelf and robot-object
   double entry_clearance = 0.10;    // m, TCP in front of the shelf opening before entering
+  // Skip simulating the free motion to the end of the entry line (the joint move and the line
+  // in: 70-80 % of an HFVC execution's simulated time): the arm is set there at rest. The
+  // approach is still planned and collision-checked; only collisions the planned motion would
+  // meet dynamically go unseen. For what-if simulations (the est-primitive scorer), never for
+  // labels or the executed actions, which keep the whole motion.
+  bool teleport_transit = false;
   // Pick-and-place grasps only: when the arm cannot reach that far back on the grasp's IK branch
   // (a hand tilted down into the middle of the shelf would fold the arm onto its base), the
   // line may start as close as this to the opening; the joint move to it is collision-checked

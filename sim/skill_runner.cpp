@@ -234,6 +234,23 @@ bool SkillRunner::follow_waypoints(const std::vector<Eigen::VectorXd>& wps, doub
   return true;
 }
 
+bool SkillRunner::transit(const ApproachPlan& plan) {
+  if (!options_.teleport_transit) {
+    set_phase("move");
+    if (!move_joints(plan.entry)) return false;
+    set_phase("enter");
+    return follow_waypoints(plan.line, options_.cartesian_speed);
+  }
+  set_phase("transit");
+  const Eigen::VectorXd& goal = plan.line.empty() ? plan.entry : plan.line.back();
+  Eigen::VectorXd q = world_.q();
+  q.head(panda::kArmDofs) = goal.head(panda::kArmDofs);
+  world_.set_robot_configuration(q);
+  // The one-waypoint line settles on its goal under the joint controller, as the full line's
+  // last waypoint does (gravity sag, the fingers' spring).
+  return follow_waypoints({goal, goal}, options_.cartesian_speed);
+}
+
 std::optional<ApproachPlan> SkillRunner::plan_approach(const std::vector<Pose>& goals,
                                                        bool include_object, double fingers,
                                                        std::string* why) {

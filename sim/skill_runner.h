@@ -44,6 +44,10 @@ class SkillRunner {
   // (TCP m/s between 1 cm waypoints). Leaves the Cartesian controller holding the final pose.
   bool move_joints(const Eigen::VectorXd& q);
   bool follow_waypoints(const std::vector<Eigen::VectorXd>& waypoints, double tcp_speed);
+  // From wherever the arm is to the end of `plan`'s straight entry line: the joint move to the
+  // entry and the line at the Cartesian speed ("move", "enter"), or with
+  // SkillOptions::teleport_transit the arm set there at rest, then held briefly ("transit").
+  bool transit(const ApproachPlan& plan);
 
   // Plans the TCP to `goal` (world) through the shelf's open front; candidates turn the hand
   // about its axis (rolls) — the first collision-free, reachable one wins. `include_object`

@@ -45,6 +45,9 @@ class ExecuteCommand : public Command {
         ->check(number_in(0, kMaxPoseNoiseRotation));
     app.add_option("--synthesis-period", period_, "Control steps per HFVC re-synthesis (>= 1)")
         ->check(integer_in(1, 100000));
+    app.add_flag("--teleport-transit", teleport_,
+                 "Set the arm at the end of its planned entry line instead of simulating the "
+                 "move there (as the est-primitive scorer does)");
   }
 
   int run(const CommonOptions& common) override {
@@ -56,6 +59,7 @@ class ExecuteCommand : public Command {
     options.pose_noise_rotation = noise_r_;
     options.noise_seed = common.seed_given ? common.seed : task.seed;
     options.synthesis_period = period_;
+    options.teleport_transit = teleport_;
     // --log records every step (the HFVC command and wrenches per step); frames need every 10th.
     options.log_period = !log_.empty() ? 1 : png_.empty() ? 0 : 10;
     World world(spec);
@@ -190,6 +194,7 @@ class ExecuteCommand : public Command {
   std::string path_, skill_, params_, log_, png_;
   int index_ = 0, period_ = 1;
   double png_period_ = 0.05;
+  bool teleport_ = false;
   double noise_p_ = 0, noise_r_ = 0;
 };
 

@@ -13,7 +13,12 @@ namespace {
 
 class EstPrimitiveScorer : public Scorer {
  public:
-  explicit EstPrimitiveScorer(const ScorerConfig& config) : config_(config) {}
+  // The free motion to the pre-contact pose is planned and checked but not simulated
+  // (SkillOptions::teleport_transit): it is most of an execution's time and says nothing about
+  // the contact, so more parameters fit in the planning budget.
+  explicit EstPrimitiveScorer(const ScorerConfig& config) : config_(config) {
+    config_.skill.teleport_transit = true;
+  }
   std::string name() const override { return "est-primitive"; }
   bool score_after_pruning() const override { return true; }
   void set_deadline(std::chrono::steady_clock::time_point t) override { deadline_ = t; }

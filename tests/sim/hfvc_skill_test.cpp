@@ -29,6 +29,25 @@ TEST(HfvcSkill, FrontPushMovesABox) {
   EXPECT_GT(out.syntheses, 100);
 }
 
+// The est-primitive scorer's shortcut: the same push, the arm set at the end of its entry line
+// instead of driven there, gives the same result in a fraction of the simulated time.
+TEST(HfvcSkill, TeleportedTransitPushesLikeTheDrivenOne) {
+  const WorldSpec spec = push_box_world_spec();
+  const HfvcParameter p = front_push_parameter(spec, 0.06);
+  World driven_world(spec), teleported_world(spec);
+  const Outcome driven = execute_hfvc(driven_world, p, SkillOptions{});
+  SkillOptions teleport;
+  teleport.teleport_transit = true;
+  const Outcome teleported = execute_hfvc(teleported_world, p, teleport);
+  ASSERT_EQ(teleported.status, ExecutionStatus::kCompleted) << teleported.message;
+  EXPECT_TRUE(teleported.faults.empty()) << teleported.message;
+  EXPECT_EQ(teleported.preconditions_satisfied, driven.preconditions_satisfied);
+  EXPECT_TRUE(teleported.preconditions_satisfied);
+  EXPECT_NEAR(teleported.reached_pose.translation().x(), driven.reached_pose.translation().x(),
+              0.005);
+  EXPECT_LT(teleported.sim_time_s, 0.6 * driven.sim_time_s);
+}
+
 TEST(HfvcSkill, ACallersPoseEstimatorIsUsedAtItsPeriod) {
   const WorldSpec spec = push_box_world_spec();
   const HfvcParameter p = front_push_parameter(spec, 0.06);

@@ -213,6 +213,25 @@ TEST(PickPlaceSkill, MovesAnObjectPlacedInTheMiddle) {
   EXPECT_TRUE(out.preconditions_satisfied);
 }
 
+TEST(PickPlaceSkill, TeleportedTransitPlacesLikeTheDrivenOne) {
+  World driven_world(middle_spec()), teleported_world(middle_spec());
+  PickPlaceParameter p;
+  p.label = "from-above";
+  p.placement =
+      placement_pose(driven_world.spec().object.primitive, Placement{{0.0, -0.15}, M_PI / 6, "z-"});
+  const Outcome driven = execute_pick_place(driven_world, p, SkillOptions{});
+  SkillOptions teleport;
+  teleport.teleport_transit = true;
+  const Outcome teleported = execute_pick_place(teleported_world, p, teleport);
+  ASSERT_EQ(teleported.status, ExecutionStatus::kCompleted) << teleported.message;
+  EXPECT_TRUE(teleported.faults.empty()) << teleported.message;
+  EXPECT_TRUE(teleported.preconditions_satisfied);
+  EXPECT_EQ(teleported.preconditions_satisfied, driven.preconditions_satisfied);
+  EXPECT_LT((teleported.reached_pose.translation() - driven.reached_pose.translation()).norm(),
+            0.005);
+  EXPECT_LT(teleported.sim_time_s, driven.sim_time_s);
+}
+
 TEST(PickPlaceSkill, PicksACylinderAcrossItsDiameter) {
   // A tomato soup can standing in the middle; from the default base (it is lower than the box).
   WorldSpec spec = middle_spec();
