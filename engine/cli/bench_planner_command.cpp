@@ -95,6 +95,7 @@ class BenchPlannerCommand : public Command {
         options.seed = seed;
         options.failure_cost = run_.failure_cost;
         options.min_probability = run_.min_probability;
+        options.stable_pose_penalty = run_.stable_pose_penalty;
         options.skill.hfvc.solver = common.solver.empty() ? task.solver : common.solver;
         const MethodSetup setup = make_method_setup(task, options);
         if (!setup.ok()) {

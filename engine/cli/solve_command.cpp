@@ -55,6 +55,7 @@ class SolveCommand : public Command {
     options.remember_cost_to_go = !run_.forget_visited;
     options.failure_cost = run_.failure_cost;
     options.min_probability = run_.min_probability;
+    options.stable_pose_penalty = run_.stable_pose_penalty;
     options.seed = common.seed_given ? common.seed : task.seed;
     options.record_logs = !png_.empty();
     // HFVC synthesis backend: --solver, else the task's `solver`.
@@ -95,6 +96,7 @@ class SolveCommand : public Command {
       j["failure_cost"] = to_string(options.failure_cost);
       j["remember_cost_to_go"] = options.remember_cost_to_go;
       j["min_probability"] = options.min_probability;
+      j["stable_pose_penalty"] = options.stable_pose_penalty;
       write_json_file(common.json_path, j);
     }
     return r.success ? kExitOk : kExitTaskFailed;

@@ -25,8 +25,9 @@ struct SolveRunOptions {
   bool repeat_failures = false;
   // --forget-visited: no RTA* cost-to-go memory across the loop's planning calls
   bool forget_visited = false;
-  FailureCost failure_cost = FailureCost::kReference;         // --failure-cost
-  double min_probability = PlannerOptions{}.min_probability;  // --min-probability
+  FailureCost failure_cost = FailureCost::kReference;                 // --failure-cost
+  double min_probability = PlannerOptions{}.min_probability;          // --min-probability
+  double stable_pose_penalty = PlannerOptions{}.stable_pose_penalty;  // --stable-pose-penalty
 };
 
 inline void add_model_options(CLI::App& app, SolveRunOptions* o) {
@@ -55,6 +56,10 @@ inline void add_failure_cost_option(CLI::App& app, SolveRunOptions* o) {
                  "Actions the scorer gives a lower probability are not planned (default 0.05; 0 "
                  "keeps all, as the reference)")
       ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--stable-pose-penalty", o->stable_pose_penalty,
+                 "Heuristic cost per 90 deg topple still between a state and the goal's stable "
+                 "pose (default 0, the reference)")
+      ->check(CLI::Range(0.0, 100.0));
 }
 
 inline void add_run_limit_options(CLI::App& app, SolveRunOptions* o) {
@@ -93,6 +98,8 @@ inline std::vector<std::string> solve_arguments(const SolveRunOptions& o) {
     args.insert(args.end(), {"--failure-cost", to_string(o.failure_cost)});
   if (o.min_probability != PlannerOptions{}.min_probability)
     args.insert(args.end(), {"--min-probability", std::to_string(o.min_probability)});
+  if (o.stable_pose_penalty != PlannerOptions{}.stable_pose_penalty)
+    args.insert(args.end(), {"--stable-pose-penalty", std::to_string(o.stable_pose_penalty)});
   return args;
 }
 

@@ -24,6 +24,9 @@ struct GoalTest {
     const PoseError e = error(pose);
     return e.position + 0.5 * e.rotation;
   }
+  // How many 90 deg topples separate the face `pose` rests on from the goal's (0, 1 or 2), up
+  // to the symmetries: what no slide, push or planar pick-and-place can change.
+  int stable_pose_changes(const Pose& pose) const;
 };
 
 }  // namespace shelfplan

@@ -59,6 +59,12 @@ struct PlannerOptions {
   // success unchanged (ours 9 %, no-pc 12 %) and raised plan time per task from 6.5 to 10.6 s
   // (docs/planning.md, 2026-12-21).
   bool commit_when_depth_limited = false;
+  // Added to the heuristic per 90 deg topple still between a state and the goal's stable pose
+  // (GoalTest::stable_pose_changes), on both branches: h = p * (D(child, goal) + c * k(child))
+  // + (1 - p) * (fail + c * k(parent)). D counts the rotation but not that only a topple or a
+  // pick-and-place into another stable pose can do it, so with c = 0 (the reference) slides in
+  // the wrong stable pose ranked before every pick-and-place towards the goal's face.
+  double stable_pose_penalty = 0;
 };
 
 enum class PlanStatus {

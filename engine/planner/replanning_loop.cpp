@@ -86,6 +86,7 @@ MethodSetup make_method_setup(const TaskProblem& task, const SolveOptions& optio
   s.planner_options.softmax_temperature = options.softmax_temperature;
   s.planner_options.failure_cost = options.failure_cost;
   s.planner_options.min_probability = options.min_probability;
+  s.planner_options.stable_pose_penalty = options.stable_pose_penalty;
   return s;
 }
 

@@ -367,6 +367,81 @@ TEST(Planner, RememberedCostToGoBelowTheDistanceIsIgnored) {
   EXPECT_EQ(r.remembered, 0);
 }
 
+// A goal on another face, 20 cm along +x: from the upright start only slides (p = 0.2) and a
+// certain topple onto the goal's face 10 cm to the side; from that face a certain move to the
+// goal. The reference's heuristic prices the slides' failures at 1, less than the topple's
+// detour, and spends three expansions on slides; one unit per topple still to do sends the
+// search through the topple to the goal.
+class ToppleOrSlide : public ActionGenerator {
+ public:
+  std::vector<Action> generate(const PlanningState& s, const Pose& goal,
+                               const SkillMask&) const override {
+    std::vector<Action> out;
+    for (const Eigen::Vector3d& d : {Eigen::Vector3d(0.05, 0, 0), Eigen::Vector3d(-0.05, 0, 0),
+                                     Eigen::Vector3d(0, 0.05, 0), Eigen::Vector3d(0, -0.05, 0)})
+      out.push_back(move_action(s.pose, d, "slide"));
+    if (std::abs(s.pose.linear().col(2).z()) > 0.5) {
+      Action a = move_action(s.pose, Eigen::Vector3d::Zero(), "topple");
+      a.subgoal = make_pose(s.pose.translation() + Eigen::Vector3d(0, 0.1, -0.025), goal.linear());
+      a.hfvc.subgoal = a.subgoal;
+      out.push_back(a);
+    } else {
+      out.push_back(move_action(s.pose, goal.translation() - s.pose.translation(), "direct"));
+      out.back().subgoal.linear() = goal.linear();
+      out.back().hfvc.subgoal = out.back().subgoal;
+    }
+    return out;
+  }
+};
+
+class SlidesAreUnlikely : public Scorer {
+ public:
+  std::string name() const override { return "slides-are-unlikely"; }
+  ScoreResult score(const PlanningState&, const std::vector<Action>& actions) override {
+    ScoreResult r;
+    for (const Action& a : actions) r.p.push_back(a.label == "slide" ? 0.2 : 1.0);
+    return r;
+  }
+};
+
+TEST(Planner, StablePosePenaltyTakesTheToppleTheGoalNeeds) {
+  ToppleOrSlide gen;
+  SlidesAreUnlikely scorer;
+  const Pose goal = make_pose(Eigen::Vector3d(0.2, 0, 0.025),
+                              Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).matrix());
+  Fixture f(gen, scorer, goal);
+  EXPECT_EQ(f.problem.goal.stable_pose_changes(f.problem.start.pose), 1);
+  EXPECT_EQ(f.problem.goal.stable_pose_changes(goal), 0);
+  PlannerOptions o;
+  o.max_expansions = 3;
+  const PlanResult reference = f.planner->plan(f.problem, o);
+  ASSERT_EQ(reference.status, PlanStatus::kBudgetExhausted) << reference.message;
+  EXPECT_EQ(reference.steps[0].action.label, "slide");
+  o.stable_pose_penalty = 1;
+  const PlanResult penalised = f.planner->plan(f.problem, o);
+  ASSERT_EQ(penalised.status, PlanStatus::kFound) << penalised.message;
+  ASSERT_EQ(penalised.steps.size(), 2u);
+  EXPECT_EQ(penalised.steps[0].action.label, "topple");
+  EXPECT_EQ(penalised.steps[1].action.label, "direct");
+}
+
+// A box upside down rests on an equivalent face (its z- and z+ are the same shape); a cylinder
+// standing on either cap too; a lying one is one topple from standing.
+TEST(GoalTest, StablePoseChangesRespectSymmetries) {
+  const Eigen::Matrix3d flip = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).matrix();
+  const Eigen::Matrix3d lie = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).matrix();
+  const Pose upright = make_pose({0, 0, 0.05});
+  const GoalTest box{Primitive::cuboid(0.04, 0.06, 0.1), upright};
+  EXPECT_EQ(box.stable_pose_changes(make_pose({0.1, 0, 0.05}, flip)), 0);
+  EXPECT_EQ(box.stable_pose_changes(make_pose({0.1, 0, 0.03}, lie)), 1);
+  const GoalTest can{Primitive::cylinder(0.03, 0.1), upright};
+  EXPECT_EQ(can.stable_pose_changes(make_pose({0, 0, 0.05}, flip)), 0);
+  EXPECT_EQ(can.stable_pose_changes(make_pose({0, 0, 0.03}, lie)), 1);
+  EXPECT_EQ(can.stable_pose_changes(
+                make_pose({0, 0, 0.05}, Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()).matrix())),
+            0);
+}
+
 // contact-0 parameters get p = 0 from the label scorer. With one contact per subgoal they are
 // the only actions: below PlannerOptions::min_probability they are no successors, so nothing is
 // planned; with the floor at 0 (the reference) the search goes on through them.
