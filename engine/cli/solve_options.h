@@ -58,7 +58,7 @@ inline void add_failure_cost_option(CLI::App& app, SolveRunOptions* o) {
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--stable-pose-penalty", o->stable_pose_penalty,
                  "Heuristic cost per 90 deg topple still between a state and the goal's stable "
-                 "pose (default 0, the reference)")
+                 "pose (default 1; 0 = the reference)")
       ->check(CLI::Range(0.0, 100.0));
 }
 

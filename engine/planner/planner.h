@@ -63,8 +63,10 @@ struct PlannerOptions {
   // (GoalTest::stable_pose_changes), on both branches: h = p * (D(child, goal) + c * k(child))
   // + (1 - p) * (fail + c * k(parent)). D counts the rotation but not that only a topple or a
   // pick-and-place into another stable pose can do it, so with c = 0 (the reference) slides in
-  // the wrong stable pose ranked before every pick-and-place towards the goal's face.
-  double stable_pose_penalty = 0;
+  // the wrong stable pose ranked before every pick-and-place towards the goal's face. Not the
+  // reference's; on the 100-task suite c = 1 took ours from 19 to 24 % (different stable pose
+  // 4 -> 14 %) and no-pc from 28 to 29 %, c = 2 the same, c = 0.5 nothing (docs/planning.md).
+  double stable_pose_penalty = 1;
 };
 
 enum class PlanStatus {

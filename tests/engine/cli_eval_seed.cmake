@@ -1,6 +1,7 @@
 # `shelfplan eval --seed S` runs every worker with seed S (recorded in each run's JSON), and
-# without --seed each worker keeps its task file's seed; `--failure-cost` reaches the workers
-# too. One task (the demo), method no-pc: a few seconds per eval.
+# without --seed each worker keeps its task file's seed; `--failure-cost` and
+# `--stable-pose-penalty` reach the workers too. One task (the demo), method no-pc: a few
+# seconds per eval.
 cmake_policy(SET CMP0054 NEW)
 set(suite ${OUT}/eval_seed_suite)
 file(REMOVE_RECURSE ${suite} ${OUT}/eval_seed_runs_task ${OUT}/eval_seed_runs_5)
@@ -21,14 +22,16 @@ function(run_eval runs)
   file(READ ${records} doc)
   string(JSON seed GET "${doc}" seed)
   string(JSON cost GET "${doc}" failure_cost)
+  string(JSON penalty GET "${doc}" stable_pose_penalty)
   set(seed ${seed} PARENT_SCOPE)
   set(cost ${cost} PARENT_SCOPE)
+  set(penalty ${penalty} PARENT_SCOPE)
 endfunction()
 run_eval(${OUT}/eval_seed_runs_task)
-if(NOT seed EQUAL 3 OR NOT cost STREQUAL "reference")
-  message(FATAL_ERROR "without --seed the worker ran with seed ${seed} (task file: 3), cost ${cost}")
+if(NOT seed EQUAL 3 OR NOT cost STREQUAL "reference" OR NOT penalty EQUAL 1)
+  message(FATAL_ERROR "without --seed the worker ran with seed ${seed} (task file: 3), cost ${cost}, stable-pose penalty ${penalty}")
 endif()
-run_eval(${OUT}/eval_seed_runs_5 --seed 5 --failure-cost stay-put)
-if(NOT seed EQUAL 5 OR NOT cost STREQUAL "stay-put")
-  message(FATAL_ERROR "eval --seed 5 --failure-cost stay-put: the worker ran with seed ${seed}, cost ${cost}")
+run_eval(${OUT}/eval_seed_runs_5 --seed 5 --failure-cost stay-put --stable-pose-penalty 0)
+if(NOT seed EQUAL 5 OR NOT cost STREQUAL "stay-put" OR NOT penalty EQUAL 0)
+  message(FATAL_ERROR "eval --seed 5 --failure-cost stay-put --stable-pose-penalty 0: the worker ran with seed ${seed}, cost ${cost}, stable-pose penalty ${penalty}")
 endif()

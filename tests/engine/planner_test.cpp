@@ -414,6 +414,7 @@ TEST(Planner, StablePosePenaltyTakesTheToppleTheGoalNeeds) {
   EXPECT_EQ(f.problem.goal.stable_pose_changes(goal), 0);
   PlannerOptions o;
   o.max_expansions = 3;
+  o.stable_pose_penalty = 0;
   const PlanResult reference = f.planner->plan(f.problem, o);
   ASSERT_EQ(reference.status, PlanStatus::kBudgetExhausted) << reference.message;
   EXPECT_EQ(reference.steps[0].action.label, "slide");
