@@ -32,7 +32,8 @@ struct SolveOptions {
   double softmax_temperature = 0.1;
   FailureCost failure_cost = FailureCost::kReference;         // PlannerOptions::failure_cost
   double min_probability = PlannerOptions{}.min_probability;  // PlannerOptions::min_probability
-  double stable_pose_penalty = PlannerOptions{}.stable_pose_penalty;  // PlannerOptions::...
+  // PlannerOptions::stable_pose_penalty
+  double stable_pose_penalty = PlannerOptions{}.stable_pose_penalty;
   uint64_t seed = 0;
   bool record_logs = false;  // keep each execution's log (for --png)
   // Do not re-plan an action that was just executed from the same (perceived) pose without

@@ -153,8 +153,12 @@ class RtaStarPlanner : public Planner {
     }
     const std::vector<Pose>& poses = t.poses;
     const double parent_to_goal = problem.goal.distance(state.pose);
-    const int parent_topples =
-        options.stable_pose_penalty > 0 ? problem.goal.stable_pose_changes(state.pose) : 0;
+    // Topples still to do; not computed when the term is off (the reference's heuristic).
+    const double c = options.stable_pose_penalty;
+    auto topples = [&](const Pose& pose) {
+      return c > 0 ? problem.goal.stable_pose_changes(pose) : 0;
+    };
+    const int parent_topples = topples(state.pose);
     std::vector<int> children;
     for (size_t i = 0; i < kept.size(); ++i) {
       if (poses_within(state.pose, poses[i], options.min_motion, options.min_rotation)) {
@@ -174,10 +178,8 @@ class RtaStarPlanner : public Planner {
       const double d = pose_distance(state.pose, poses[i]);
       child.g = nodes_[id].g + d;
       const double fail = options.failure_cost == FailureCost::kStayPut ? parent_to_goal + d : 1.0;
-      const double c = options.stable_pose_penalty;
-      const double success_to_go = distance_to_go(problem, poses[i], result) +
-                                   (c > 0 ? c * problem.goal.stable_pose_changes(poses[i]) : 0.0);
-      child.h = p[i] * success_to_go + (1 - p[i]) * (fail + c * parent_topples);
+      child.h = p[i] * (distance_to_go(problem, poses[i], result) + c * topples(poses[i])) +
+                (1 - p[i]) * (fail + c * parent_topples);
       if (id == 0) result->best_p = std::max(result->best_p, p[i]);
       children.push_back(static_cast<int>(nodes_.size()));
       nodes_.push_back(std::move(child));
