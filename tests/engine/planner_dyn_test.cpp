@@ -14,15 +14,16 @@
 #include "optim/precondition/trainer.h"
 #include "shelfplan/source_dir.h"
 #include "tests/precondition/synthetic_set.h"
+#include "tests/scratch_path.h"
 
 namespace shelfplan {
 namespace {
 
 using namespace precondition;
 
-// Trained once for the whole file (about a second with the tiny sizes).
+// Trained once per test process (about a second with the tiny sizes).
 std::string tiny_model(ModelVariant variant) {
-  const std::string path = ::testing::TempDir() + "/planner_dyn_" + to_string(variant) + ".spm";
+  const std::string path = scratch_path("planner_dyn_" + std::string(to_string(variant)) + ".spm");
   if (std::filesystem::exists(path)) return path;
   const TrainingSet set = precondition::testing::synthetic_set(2, 8, 11);
   TrainOptions o;
@@ -103,7 +104,7 @@ TEST(PlannerDyn, TransitionIsTheModelsReachedPose) {
 
 TEST(PlannerDyn, MissingOrNonDynModelIsAnErrorNamingTheFile) {
   std::string error;
-  const std::string missing = ::testing::TempDir() + "/no_such_dyn_model.spm";
+  const std::string missing = scratch_path("no_such_dyn_model.spm");
   EXPECT_FALSE(make_transition_model("dyn", {missing}, &error));
   EXPECT_NE(error.find(missing), std::string::npos) << error;
   const std::string full = tiny_model(ModelVariant::kFull);
@@ -120,7 +121,7 @@ TEST(PlannerDyn, MethodLoadsItsModelFromTheDynOption) {
   EXPECT_EQ(method_model_file(*find_method("dyn"), o), default_dyn_model_path());
   EXPECT_EQ(std::filesystem::path(default_dyn_model_path()).filename(), "hfvc_dyn.spm");
   o.model_path = tiny_model(ModelVariant::kDyn);  // --model is not dyn's option
-  o.dyn_model_path = ::testing::TempDir() + "/absent_dyn.spm";
+  o.dyn_model_path = scratch_path("absent_dyn.spm");
   const SolveResult r = solve_task(task, *make_skill_action_generator(task), o);
   EXPECT_EQ(r.status, SolveStatus::kSetupError);
   EXPECT_NE(r.message.find(o.dyn_model_path), std::string::npos) << r.message;

@@ -8,6 +8,7 @@
 #include "optim/precondition/model_file.h"
 #include "optim/precondition/trainer.h"
 #include "tests/precondition/synthetic_set.h"
+#include "tests/scratch_path.h"
 
 namespace shelfplan::precondition {
 namespace {
@@ -45,11 +46,11 @@ void save_tiny_model(const ModelSizes& sizes, const std::string& path) {
 class ModelFileTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    good_ = ::testing::TempDir() + "/good.spm";
+    good_ = scratch_path("good.spm");
     save_tiny_model(testing::tiny_sizes(), good_);
   }
   ModelResult load_bytes(const std::string& bytes) {
-    const std::string path = ::testing::TempDir() + "/bad.spm";
+    const std::string path = scratch_path("bad.spm");
     write_all(path, bytes);
     PreconditionModel m;
     ModelResult r = m.load(path);
@@ -70,7 +71,7 @@ TEST_F(ModelFileTest, GoodFileLoads) {
 
 TEST_F(ModelFileTest, MissingFile) {
   PreconditionModel m;
-  const ModelResult r = m.load(::testing::TempDir() + "/no_such_model.spm");
+  const ModelResult r = m.load(scratch_path("no_such_model.spm"));
   EXPECT_EQ(r.status, ModelStatus::kMissing);
   EXPECT_FALSE(m.loaded());
 }
@@ -134,7 +135,7 @@ TEST_F(ModelFileTest, WrongVariantOrSizesAreIncompatible) {
 TEST_F(ModelFileTest, AFileFromBeforeParamToHeadLoads) {
   ModelSizes sizes = testing::tiny_sizes();
   sizes.param_to_head = false;
-  const std::string path = ::testing::TempDir() + "/old_head.spm";
+  const std::string path = scratch_path("old_head.spm");
   save_tiny_model(sizes, path);
   ASSERT_FALSE(::testing::Test::HasFatalFailure());
   std::string bytes = read_all(path);

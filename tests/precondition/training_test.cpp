@@ -6,6 +6,7 @@
 
 #include "optim/precondition/trainer.h"
 #include "tests/precondition/synthetic_set.h"
+#include "tests/scratch_path.h"
 
 namespace shelfplan::precondition {
 namespace {
@@ -68,7 +69,7 @@ TEST(PreconditionTraining, SaveLoadGivesIdenticalScores) {
   const TrainingSet set = testing::synthetic_set(2, 6, 4);
   PreconditionModel model;
   ASSERT_TRUE(train_model(set, set, tiny_options(ModelVariant::kFull, 2, 5), &model).ok());
-  const std::string path = ::testing::TempDir() + "/roundtrip.spm";
+  const std::string path = scratch_path("roundtrip.spm");
   ASSERT_TRUE(model.save(path).ok());
   PreconditionModel loaded;
   const ModelResult lr = loaded.load(path);

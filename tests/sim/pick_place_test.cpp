@@ -13,6 +13,7 @@
 #include "sim/panda.h"
 #include "sim/pick_place_skill.h"
 #include "sim/skill_parameters.h"
+#include "tests/scratch_path.h"
 
 namespace shelfplan {
 namespace {
@@ -133,7 +134,7 @@ TEST(Grasp, RankingPrefersFromAboveAndDropsFromBelow) {
 }
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
+  const std::string path = scratch_path(name);
   std::ofstream(path) << text;
   return path;
 }
