@@ -147,7 +147,12 @@ struct PickPlaceMotionPlanner::Impl {
 
   bool plan_grasp(const Grasp& g, const Pose& placement, const CollisionChecker& at_place,
                   PickPlaceMotion* plan, std::string* why) const {
-    if (!plan_pick(g, plan, why)) return false;
+    return plan_pick(g, plan, why) && plan_place(g, placement, at_place, plan, why);
+  }
+
+  // Transfer, lowering and retreat, from the end of `plan`'s lift (a feasible pick of g).
+  bool plan_place(const Grasp& g, const Pose& placement, const CollisionChecker& at_place,
+                  PickPlaceMotion* plan, std::string* why) const {
     const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
     const Pose G1 = shifted(placement * g.object_T_tcp, o.place_clearance * up);
     const Pose above1 = lifted(G1);
@@ -214,6 +219,22 @@ PickPlaceMotion PickPlaceMotionPlanner::plan_pick(const Grasp& grasp) const {
   std::string why;
   out.feasible = impl_->plan_pick(grasp, &out, &why);
   out.message = out.feasible ? "grasp " + grasp.label : grasp.label + ": " + why;
+  return out;
+}
+
+PickPlaceMotion PickPlaceMotionPlanner::plan_place(const PickPlaceMotion& pick,
+                                                   const Pose& placement) const {
+  PickPlaceMotion out = pick;
+  if (!pick.feasible || pick.lift.empty()) {
+    out.feasible = false;
+    out.message = "no feasible pick to place from (" + pick.message + ")";
+    return out;
+  }
+  const CollisionChecker at_place(*impl_->scene.model, impl_->scene.robot_base, impl_->scene.shelf,
+                                  impl_->scene.object, placement);
+  std::string why;
+  out.feasible = impl_->plan_place(pick.grasp, placement, at_place, &out, &why);
+  out.message = out.feasible ? "grasp " + pick.grasp.label : pick.grasp.label + ": " + why;
   return out;
 }
 

@@ -84,6 +84,10 @@ class PickPlaceMotionPlanner {
   // checks first for every placement, so a grasp it rejects fails every parameter using it.
   // The result has approach, descend and lift filled when feasible.
   PickPlaceMotion plan_pick(const Grasp& grasp) const;
+  // The rest (transfer, lowering, retreat) to `placement`, continuing a feasible plan_pick()
+  // result: plan() with that grasp is plan_pick() then plan_place(), so a parameter generator
+  // can check each placement without planning the pick again.
+  PickPlaceMotion plan_place(const PickPlaceMotion& pick, const Pose& placement) const;
 
  private:
   struct Impl;

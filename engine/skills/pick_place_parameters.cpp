@@ -1,6 +1,7 @@
 // Pick-and-place parameters (appendix D.1): placements on a floor grid, with planar rotations
 // and the neighbouring stable poses, each with the best-ranked grasps that are collision-free
-// and reachable both where the object is and where it is placed.
+// and reachable both where the object is and where it is placed, and (ReachOptions) whose
+// whole motion the skill's own planner finds.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -63,6 +64,7 @@ struct PickCheck {
   bool done = false;
   ReachStatus status = ReachStatus::kUnreachable;
   Eigen::VectorXd q;
+  PickPlaceMotion motion;  // the skill planner's pick (with ReachOptions::exact_pick_motion)
 };
 
 }  // namespace
@@ -93,10 +95,13 @@ void add_pick_place_parameters(const SkillContext& ctx, const ParameterOptions& 
         std::min(opt.reach.collision_margin, 0.5 * (panda::kFingerMax - 0.5 * grasp.width));
     pick[g].status = reach.grasp(pre0, G0, finger_margin, &pick[g].q);
     pick[g].done = true;
-    if (pick[g].status == ReachStatus::kOk && motion && !motion->plan_pick(grasp).feasible) {
-      pick[g].status = ReachStatus::kUnreachable;
-      ++set->filtered[FilterReason::kGraspMotionInfeasible];
-      continue;
+    if (pick[g].status == ReachStatus::kOk && motion) {
+      pick[g].motion = motion->plan_pick(grasp);
+      if (!pick[g].motion.feasible) {
+        pick[g].status = ReachStatus::kUnreachable;
+        ++set->filtered[FilterReason::kGraspMotionInfeasible];
+        continue;
+      }
     }
     if (pick[g].status == ReachStatus::kOk) {
       ++set->grasps_kept;
@@ -158,7 +163,7 @@ void add_pick_place_parameters(const SkillContext& ctx, const ParameterOptions& 
     }
     std::stable_sort(ranked.begin(), ranked.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first - 1e-9; });
-    int found = 0;
+    int found = 0, motion_refused = 0;
     const int sg = static_cast<int>(set->subgoals.size());
     for (const auto& [cost, g] : ranked) {
       if (found >= o.grasps_per_placement) break;
@@ -166,6 +171,11 @@ void add_pick_place_parameters(const SkillContext& ctx, const ParameterOptions& 
       const Pose G1 = shifted(c.pose * grasp.object_T_tcp, o.place_clearance * up);
       const Pose post1 = shifted(G1, -(grasp.depth + o.pregrasp_clearance) * G1.linear().col(2));
       if (reach.place(G1, post1, nullptr) != ReachStatus::kOk) continue;
+      if (motion && opt.reach.exact_place_motion &&
+          !motion->plan_place(pick[g].motion, c.pose).feasible) {
+        ++motion_refused;
+        continue;
+      }
       ++found;
       SkillParameter p;
       p.kind = SkillKind::kPickPlace;
@@ -183,9 +193,10 @@ void add_pick_place_parameters(const SkillContext& ctx, const ParameterOptions& 
       set->parameters.push_back(std::move(p));
     }
     if (found == 0) {
-      ++set->filtered[FilterReason::kPlacementNoGrasp];
-      set->rejected_poses.push_back(
-          {SkillKind::kPickPlace, c.pose, c.label, FilterReason::kPlacementNoGrasp});
+      const FilterReason why = motion_refused > 0 ? FilterReason::kPlacementMotionInfeasible
+                                                  : FilterReason::kPlacementNoGrasp;
+      ++set->filtered[why];
+      set->rejected_poses.push_back({SkillKind::kPickPlace, c.pose, c.label, why});
       continue;
     }
     SubgoalPose s;

@@ -85,6 +85,8 @@ const char* to_string(FilterReason r) {
       return "placement_off_floor";
     case FilterReason::kPlacementNoGrasp:
       return "placement_no_grasp";
+    case FilterReason::kPlacementMotionInfeasible:
+      return "placement_motion_infeasible";
   }
   return "?";
 }

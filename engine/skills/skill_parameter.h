@@ -106,8 +106,11 @@ enum class FilterReason {
   kPlacementCollides,          // placement: the object there intersects the shelf
   kPlacementOffFloor,          // placement: beyond a floor edge without a wall
   kPlacementNoGrasp,           // placement: no picked grasp is collision-free and reachable there
+  kPlacementMotionInfeasible,  // placement: grasps reach it, but the skill's own planner finds no
+                               // transfer, lowering and retreat for any of them (only with
+                               // ReachOptions::exact_place_motion)
 };
-constexpr int kFilterReasonCount = 15;
+constexpr int kFilterReasonCount = 16;
 const char* to_string(FilterReason reason);  // "subgoal_intersects_shelf", ...
 const char* unit_of(FilterReason reason);    // "subgoal", "contact", "grasp", "placement"
 
@@ -146,6 +149,12 @@ struct ReachOptions {
   // ("pre-grasp: straight entry blocked or discontinuous": the grasp pose alone is reachable,
   // the 1 cm line into the shelf is not). Once per grasp and state, not per placement.
   bool exact_pick_motion = true;
+  // And, for each placement, plan the rest of the motion (transfer above the shelf, lowering,
+  // retreat; plan_place) for the ranked grasps until grasps_per_placement pass. Without it the
+  // skill refused about one chosen pick-and-place per task at the transfer or the lowering
+  // (110 of 10 actions x 100 suite tasks, 2026-12-23): the grasp is reachable at both ends,
+  // the straight Cartesian line between them is not. Only with exact_pick_motion.
+  bool exact_place_motion = true;
   // Before IK, poses that put joint 7 farther from joint 2 than the sum of the link offsets
   // between them (computed from the model) are unreachable without asking IK.
 };

@@ -451,6 +451,7 @@ TEST(SkillParameters, PickMotionFilterKeepsOnlyGraspsTheSkillCanPick) {
     ParameterOptions o;
     o.skills = SkillSelection::kPickPlace;
     o.reach.exact_pick_motion = false;
+    o.reach.exact_place_motion = false;  // the next test's
     const ParameterSet fast = generate_parameters(c, o);
     o.reach.exact_pick_motion = true;
     const ParameterSet exact = generate_parameters(c, o);
@@ -474,6 +475,49 @@ TEST(SkillParameters, PickMotionFilterKeepsOnlyGraspsTheSkillCanPick) {
     for (const SkillParameter& p : exact.parameters)
       EXPECT_TRUE(fast_labels.count(p.label)) << p.label;
   }
+  EXPECT_GT(dropped, 0);
+}
+
+// With the skill's planner also checking the rest of the motion per placement (transfer,
+// lowering, retreat), every kept pick-and-place is one the skill plans as a whole with its
+// grasp; without that check some kept ones are refused by the skill (placements onto another
+// face and next to walls), and those placements are counted as placement_motion_infeasible.
+TEST(SkillParameters, PlaceMotionFilterKeepsOnlyParametersTheSkillPlansWhole) {
+  Shelf shelf;  // open at the top: the full shelf's top wall leaves these objects no grasp
+  shelf.walls = walls_of_type("no_top");
+  int refused_without = 0, dropped = 0, kept = 0;
+  for (const SkillContext& c :
+       {context(Primitive::cuboid(0.06, 0.09, 0.12), yawed(0.0, 0.0, 0.06, 20), shelf),
+        context(Primitive::cuboid(0.05, 0.05, 0.10),
+                yawed(shelf.depth() / 2 - 0.06, shelf.width() / 2 - 0.06, 0.05, 45), shelf),
+        context(Primitive::cuboid(0.05, 0.07, 0.09), yawed(0.1, 0.04 - shelf.width() / 2, 0.045),
+                shelf)}) {
+    ParameterOptions o;
+    o.skills = SkillSelection::kPickPlace;
+    o.reach.exact_place_motion = false;
+    const ParameterSet loose = generate_parameters(c, o);
+    o.reach.exact_place_motion = true;
+    const ParameterSet exact = generate_parameters(c, o);
+    ASSERT_EQ(exact.status, ParameterStatus::kOk) << exact.message;
+    expect_counts_consistent(exact);
+    EXPECT_EQ(exact.grasps_kept, loose.grasps_kept);  // the pick check is the same
+    EXPECT_EQ(exact.placements_kept + filtered(exact, FilterReason::kPlacementMotionInfeasible),
+              loose.placements_kept);
+    dropped += filtered(exact, FilterReason::kPlacementMotionInfeasible);
+    ObjectSpec object;
+    object.primitive = c.primitive;
+    const PickPlaceMotionPlanner planner(
+        planning_scene(c.robot_base, c.shelf, object, c.object_pose), SkillOptions{});
+    for (const SkillParameter& p : exact.parameters) {
+      const PickPlaceMotion m = planner.plan(p.pick_place);
+      EXPECT_TRUE(m.feasible) << p.label << ": " << m.message;
+      ++kept;
+    }
+    for (const SkillParameter& p : loose.parameters)
+      refused_without += !planner.plan(p.pick_place).feasible;
+  }
+  EXPECT_GT(kept, 0);
+  EXPECT_GT(refused_without, 0);
   EXPECT_GT(dropped, 0);
 }
 

@@ -393,5 +393,40 @@ TEST(PickPlaceSkill, PickPlanIsThePartOfTheWholePlanBeforeThePlacement) {
   EXPECT_GT(whole, 0);
 }
 
+// plan_place continues plan_pick: together they decide exactly what plan() decides for one
+// grasp and placement, with the same waypoints, and without a feasible pick nothing is placed.
+TEST(PickPlaceSkill, PickThenPlacePlanIsTheWholePlan) {
+  World world(middle_spec());
+  const PickPlaceMotionPlanner planner(planning_scene(world), SkillOptions{});
+  const Primitive& box = world.spec().object.primitive;
+  GraspOptions go;
+  go.max_width = SkillOptions{}.max_grasp_width;
+  int feasible = 0, infeasible = 0;
+  for (const Placement& where :
+       {Placement{{0.0, -0.15}, 0.0, "z-"}, Placement{{0.12, 0.2}, 0.5, "z-"},
+        Placement{{-0.1, 0.1}, 0.0, "x+"}}) {
+    const Pose placement = placement_pose(box, where);
+    for (const Grasp& g : ranked_grasps(box, world.object_pose(), placement, go)) {
+      PickPlaceParameter p;
+      p.grasp = g;
+      p.placement = placement;
+      const PickPlaceMotion all = planner.plan(p);
+      const PickPlaceMotion pick = planner.plan_pick(g);
+      const PickPlaceMotion place = planner.plan_place(pick, placement);
+      SCOPED_TRACE(g.label + ": " + all.message + " / " + place.message);
+      EXPECT_EQ(place.feasible, all.feasible);
+      if (!pick.feasible) EXPECT_FALSE(place.feasible);
+      if (all.feasible) {
+        ++feasible;
+        EXPECT_EQ(place.transfer.size(), all.transfer.size());
+        EXPECT_EQ(place.retreat.size(), all.retreat.size());
+      } else if (pick.feasible) {
+        ++infeasible;  // refused after the pick: what the parameter generator now checks
+      }
+    }
+  }
+  EXPECT_GT(feasible, 0);
+}
+
 }  // namespace
 }  // namespace shelfplan
