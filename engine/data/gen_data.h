@@ -52,7 +52,9 @@ std::string generator_json(const GenDataOptions& options);
 // keep the carried object's 5 mm off the walls and its lift below the top; an object standing
 // closer to a wall than that is lifted along it (sim/pick_place_skill.cpp carry_check).
 // 9: the shortened entry of 8 for pick-and-place grasps only (HFVC pre-contacts as in 7).
-inline constexpr int kGenDataBehaviour = 9;
+// 10: a pick-and-place grasp counts for a placement only if the skill plans its transfer,
+// lowering and retreat there too (ReachOptions::exact_place_motion).
+inline constexpr int kGenDataBehaviour = 10;
 
 struct ShardRange {
   uint32_t index = 0, count = 1;
