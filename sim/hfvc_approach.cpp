@@ -87,47 +87,108 @@ HfvcApproachPlanner::HfvcApproachPlanner(const PlanningScene& scene, const Skill
 
 HfvcApproachPlanner::~HfvcApproachPlanner() = default;
 
+// One candidate hand pose for a contact: the TCP placed so that the fingertips' touching point
+// lands on the contact point, and the pre-contact pose further out along the normal.
+struct HfvcApproachPlanner::CandidatePose {
+  Candidate axis;
+  Eigen::Vector3d touch = Eigen::Vector3d::Zero();  // TCP frame
+  Pose contact = Pose::Identity(), pre = Pose::Identity();
+};
+
+double HfvcApproachPlanner::fingers() const {
+  return scene_.q.size() > panda::kFingerDof0 ? scene_.q[panda::kFingerDof0] : 0.0;
+}
+
+std::vector<HfvcApproachPlanner::CandidatePose> HfvcApproachPlanner::candidate_poses(
+    const Eigen::Vector3d& contact_point, const Eigen::Vector3d& contact_normal) const {
+  const Pose& T_O = scene_.object_pose;
+  const Eigen::Vector3d c_w = T_O * contact_point;
+  const Eigen::Vector3d n_w = (T_O.linear() * contact_normal).normalized();
+  std::vector<CandidatePose> out;
+  for (const Candidate& cd : candidate_axes(n_w, options_.max_approach_tilt)) {
+    CandidatePose c;
+    c.axis = cd;
+    const Eigen::Matrix3d R = frame_from_z(cd.axis, cd.roll);
+    c.touch = fingertip_touch_point(R.transpose() * n_w, fingers());
+    c.contact = make_pose(c_w - R * c.touch, R);
+    c.pre = make_pose(c.contact.translation() + options_.precontact_offset * n_w, R);
+    out.push_back(c);
+  }
+  return out;
+}
+
+// Stage 1: the gripper at the pre-contact pose (shelf and object, with the margin) and at the
+// contact, where the fingertips are at the contact (a low front contact is 1 cm above the
+// floor, a top contact next to a wall): they must not penetrate, the palm keeps the margin.
+CollisionReport HfvcApproachPlanner::check_at_contact(const CandidatePose& c) const {
+  const double m = options_.collision_margin;
+  CollisionReport r = checker_->check_gripper(c.pre, fingers(), m, true);
+  if (r.collides) {
+    r.robot_link = "hand at the pre-contact pose: " + r.robot_link;
+    return r;
+  }
+  r = checker_->check_gripper(c.contact, fingers(), m, false, 0.0);
+  if (r.collides) r.robot_link = "hand at the contact: " + r.robot_link;
+  return r;
+}
+
+// Stage 2: carried rigidly with the object to the subgoal (the hand contact sticks).
+CollisionReport HfvcApproachPlanner::check_carried(const CandidatePose& c,
+                                                   const Pose& subgoal) const {
+  const Pose& T_O = scene_.object_pose;
+  CollisionReport r;
+  for (int k = 1; k <= options_.follow_samples && !r.collides; ++k) {
+    const double s = static_cast<double>(k) / options_.follow_samples;
+    const Pose T = interpolate(T_O, subgoal, s) * T_O.inverse() * c.contact;
+    r = checker_->check_gripper(T, fingers(), options_.follow_margin, false, 0.0);
+  }
+  if (r.collides) r.robot_link = "hand carried to the subgoal: " + r.robot_link;
+  return r;
+}
+
+std::vector<int> HfvcApproachPlanner::gripper_clear_at_contact(
+    const Eigen::Vector3d& contact_point, const Eigen::Vector3d& contact_normal,
+    int max_count) const {
+  const std::vector<CandidatePose> cands = candidate_poses(contact_point, contact_normal);
+  std::vector<int> out;
+  for (size_t i = 0; i < cands.size() && static_cast<int>(out.size()) < max_count; ++i)
+    if (!check_at_contact(cands[i]).collides) out.push_back(static_cast<int>(i));
+  return out;
+}
+
+bool HfvcApproachPlanner::gripper_clear_when_carried(const Eigen::Vector3d& contact_point,
+                                                     const Eigen::Vector3d& contact_normal,
+                                                     int candidate, const Pose& subgoal) const {
+  const std::vector<CandidatePose> cands = candidate_poses(contact_point, contact_normal);
+  if (candidate < 0 || candidate >= static_cast<int>(cands.size())) return false;
+  return !check_carried(cands[static_cast<size_t>(candidate)], subgoal).collides;
+}
+
 HfvcApproach HfvcApproachPlanner::plan(const HfvcParameter& p) const {
   const SkillOptions& o = options_;
   const CollisionChecker& checker = *checker_;
   const Pose& T_O = scene_.object_pose;
-  const Eigen::Vector3d c_w = T_O * p.contact_point;
-  const Eigen::Vector3d n_w = (T_O.linear() * p.contact_normal).normalized();
-  const double fingers = scene_.q.size() > panda::kFingerDof0 ? scene_.q[panda::kFingerDof0] : 0.0;
+  const double fingers = this->fingers();
   const Pose carry = p.subgoal * T_O.inverse();  // world motion of the object (and the hand)
   const double m = o.collision_margin;
 
   HfvcApproach best;
-  const std::vector<Candidate> cands = candidate_axes(n_w, o.max_approach_tilt);
+  const std::vector<CandidatePose> cands = candidate_poses(p.contact_point, p.contact_normal);
   best.candidates = static_cast<int>(cands.size());
   std::string last = "no candidate hand axis";
   for (size_t i = 0; i < cands.size(); ++i) {
-    const Candidate& cd = cands[i];
-    const Eigen::Matrix3d R = frame_from_z(cd.axis, cd.roll);
-    const Eigen::Vector3d touch = fingertip_touch_point(R.transpose() * n_w, fingers);
-    const Pose contact = make_pose(c_w - R * touch, R);
-    const Pose pre = make_pose(contact.translation() + o.precontact_offset * n_w, R);
+    const Candidate& cd = cands[i].axis;
+    const Pose& contact = cands[i].contact;
+    const Pose& pre = cands[i].pre;
+    const Eigen::Vector3d& touch = cands[i].touch;
     // 1-2: the gripper alone, no IK.
-    const char* stage = "hand at the pre-contact pose";
-    CollisionReport r = checker.check_gripper(pre, fingers, m, true);
-    // At the contact and while carried, the fingertips are where the contact is (a low front
-    // contact is 1 cm above the floor, a top contact next to a wall): they must not penetrate,
-    // the palm keeps the margins.
-    if (!r.collides) {
-      stage = "hand at the contact";
-      r = checker.check_gripper(contact, fingers, m, false, 0.0);
-    }
-    if (!r.collides) stage = "hand carried to the subgoal";
-    for (int k = 1; k <= o.follow_samples && !r.collides; ++k) {
-      const double s = static_cast<double>(k) / o.follow_samples;
-      const Pose T = interpolate(T_O, p.subgoal, s) * T_O.inverse() * contact;
-      r = checker.check_gripper(T, fingers, o.follow_margin, false, 0.0);
-    }
+    CollisionReport r = check_at_contact(cands[i]);
+    if (!r.collides) r = check_carried(cands[i], p.subgoal);
     char what[64];
     std::snprintf(what, sizeof what, "tilt %.0f roll %.0f: ", cd.tilt * 180 / M_PI,
                   cd.roll * 180 / M_PI);
     if (r.collides) {
-      last = std::string(stage) + ": " + r.robot_link + " hits " + r.other;
+      last = r.robot_link + " hits " + r.other;
       best.rejections.push_back(what + last);
       continue;
     }

@@ -85,7 +85,26 @@ class HfvcApproachPlanner {
   // The parameter's contact is in the object frame at scene().object_pose.
   HfvcApproach plan(const HfvcParameter& parameter) const;
 
+  // Stages 1 and 2 alone (the gripper, no IK), split the way a parameter generator meets them:
+  // the first `max_count` candidates (indices into this contact's list, in plan()'s order)
+  // whose gripper passes stage 1 at this contact (object frame), which depends on the contact
+  // only, and whether one of them passes stage 2 carried to `subgoal`. plan() runs exactly
+  // these checks first.
+  std::vector<int> gripper_clear_at_contact(const Eigen::Vector3d& contact_point,
+                                            const Eigen::Vector3d& contact_normal,
+                                            int max_count = 1 << 30) const;
+  bool gripper_clear_when_carried(const Eigen::Vector3d& contact_point,
+                                  const Eigen::Vector3d& contact_normal, int candidate,
+                                  const Pose& subgoal) const;
+
  private:
+  struct CandidatePose;
+  std::vector<CandidatePose> candidate_poses(const Eigen::Vector3d& contact_point,
+                                             const Eigen::Vector3d& contact_normal) const;
+  CollisionReport check_at_contact(const CandidatePose& c) const;
+  CollisionReport check_carried(const CandidatePose& c, const Pose& subgoal) const;
+  double fingers() const;
+
   PlanningScene scene_;
   SkillOptions options_;
   std::unique_ptr<CollisionChecker> checker_;

@@ -1,4 +1,5 @@
 // HFVC parameters: kept subgoals x contact points with a feasible pre-contact (appendix B.1).
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -63,13 +64,17 @@ void add_hfvc_parameters(const SkillContext& ctx, const ParameterOptions& o,
     Eigen::Vector3d point, normal;
     Eigen::VectorXd q;
     std::vector<Pose> contact_tcp;  // free hand poses moved onto the contact point
+    std::vector<int> gripper;       // the skill's candidates clear at the contact (stage 1)
   };
+  std::unique_ptr<HfvcApproachPlanner> skill_hand;
+  if (o.reach.skill_gripper_check)
+    skill_hand = std::make_unique<HfvcApproachPlanner>(skill_planning_scene(ctx), SkillOptions{});
   std::vector<Contact> contacts;
   set->contact_candidates += static_cast<int>(data.grid.size());
   const Pose& T = ctx.object_pose;
   for (size_t i = 0; i < data.grid.size(); ++i) {
     Contact c{
-        static_cast<int>(i), T * data.grid[i].point, T.linear() * data.grid[i].normal, {}, {}};
+        static_cast<int>(i), T * data.grid[i].point, T.linear() * data.grid[i].normal, {}, {}, {}};
     std::vector<Pose> free;
     const ReachStatus r =
         reach.precontact(c.point, c.normal, &c.q, o.reach.max_carried_poses > 0 ? &free : nullptr);
@@ -77,9 +82,16 @@ void add_hfvc_parameters(const SkillContext& ctx, const ParameterOptions& o,
       P.translation() -= o.reach.precontact_offset * c.normal;
       c.contact_tcp.push_back(P);
     }
-    CheckedContact checked{c.index, c.point, c.normal, r == ReachStatus::kOk,
-                           r == ReachStatus::kCollides ? FilterReason::kPrecontactCollides
-                                                       : FilterReason::kPrecontactUnreachable};
+    bool reachable = r == ReachStatus::kOk;
+    FilterReason why = r == ReachStatus::kCollides ? FilterReason::kPrecontactCollides
+                                                   : FilterReason::kPrecontactUnreachable;
+    if (reachable && skill_hand) {
+      c.gripper = skill_hand->gripper_clear_at_contact(data.grid[i].point, data.grid[i].normal,
+                                                       std::max(1, o.reach.max_carried_poses));
+      reachable = !c.gripper.empty();
+      why = FilterReason::kPrecontactCollides;
+    }
+    CheckedContact checked{c.index, c.point, c.normal, reachable, why};
     if (!checked.kept) ++set->filtered[checked.reason];
     set->contacts.push_back(checked);
     if (checked.kept) contacts.push_back(std::move(c));
@@ -96,7 +108,16 @@ void add_hfvc_parameters(const SkillContext& ctx, const ParameterOptions& o,
     // The hand contact sticks: the hand moves rigidly with the object to the subgoal.
     const Pose carry = sg.pose * T.inverse();
     for (const Contact& c : contacts) {
-      if (!c.contact_tcp.empty()) {
+      const SurfacePoint& sp = data.grid[static_cast<size_t>(c.index)];
+      if (skill_hand && o.reach.max_carried_poses > 0) {
+        const bool clear = std::any_of(c.gripper.begin(), c.gripper.end(), [&](int k) {
+          return skill_hand->gripper_clear_when_carried(sp.point, sp.normal, k, sg.pose);
+        });
+        if (!clear) {
+          ++set->filtered[FilterReason::kCarriedHandCollides];
+          continue;
+        }
+      } else if (!skill_hand && !c.contact_tcp.empty()) {
         bool clear = false;
         for (const Pose& P : c.contact_tcp)
           if ((clear = reach.hand_clear_of_shelf(carry * P))) break;
@@ -105,7 +126,6 @@ void add_hfvc_parameters(const SkillContext& ctx, const ParameterOptions& o,
           continue;
         }
       }
-      const SurfacePoint& sp = data.grid[static_cast<size_t>(c.index)];
       SkillParameter p;
       p.kind = SkillKind::kHfvc;
       p.subgoal = sg.pose;

@@ -138,6 +138,15 @@ struct ReachOptions {
   // The hand carried with the object to the subgoal must stay out of the shelf for at least one
   // of this many collision-free pre-contact hand poses (the IK-solved one first); 0 = no check.
   int max_carried_poses = 8;
+  // Check the gripper as the HFVC skill does before any IK (sim/hfvc_approach.h, stages 1-2:
+  // the skill's hand poses, the fingertip's touching point on the contact, its 5 mm margin at
+  // the pre-contact pose and 8 mm palm margin along 4 samples of the carried motion) instead of
+  // the cheaper checks above, which put the TCP on the contact point, check penetration only
+  // and the carried hand at the subgoal only. Without it the skill refused 2.3 HFVC actions
+  // per task of no-pc with "no collision-free pre-contact pose" (docs/planning.md, 2026-12-23).
+  // A contact keeps its first max_carried_poses clear candidates; a parameter needs one of them
+  // clear when carried.
+  bool skill_gripper_check = true;
   // Also run the HFVC skill's own approach planner (sim/hfvc_approach.h: the fingertip's
   // touching point on the contact, roll and IK branch for the whole carried motion, entry line)
   // on every parameter that passed, and drop those it rejects. Exact (what execute_hfvc will

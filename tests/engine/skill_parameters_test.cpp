@@ -436,6 +436,49 @@ TEST(SkillParameters, ExactApproachFilterKeepsOnlyPlannableParameters) {
     EXPECT_TRUE(planner.plan(exact.parameters[i].hfvc).feasible) << exact.parameters[i].label;
 }
 
+// With the skill's own gripper checks (stages 1-2 of sim/hfvc_approach.h) every kept HFVC
+// parameter has a hand pose the skill's approach planner clears before IK; with the cheaper
+// checks alone some kept ones have none (the skill would refuse them: "no collision-free
+// pre-contact pose"), next to walls and the floor.
+TEST(SkillParameters, SkillGripperCheckKeepsOnlyParametersTheSkillsHandClears) {
+  Shelf open_top;
+  open_top.walls = walls_of_type("no_top");
+  const Shelf full;
+  int refused_without = 0, kept = 0;
+  for (const SkillContext& c :
+       {box_at_back_wall(),
+        context(Primitive::cuboid(0.05, 0.07, 0.09), yawed(0.1, 0.025 - full.width() / 2, 0.045)),
+        context(Primitive::cuboid(0.05, 0.07, 0.09), yawed(-0.05, 0.0, 0.045), open_top)}) {
+    ParameterOptions o;
+    o.skills = SkillSelection::kHfvc;
+    o.hfvc.planar_rotations = {0.0};  // fewer subgoals: each approach plan costs IK
+    o.reach.skill_gripper_check = false;
+    const ParameterSet loose = generate_parameters(c, o);
+    o.reach.skill_gripper_check = true;
+    const ParameterSet exact = generate_parameters(c, o);
+    expect_counts_consistent(exact);
+    ObjectSpec object;
+    object.primitive = c.primitive;
+    const HfvcApproachPlanner planner(planning_scene(c.robot_base, c.shelf, object, c.object_pose),
+                                      SkillOptions{});
+    for (size_t i = 0; i < exact.parameters.size(); i += 5) {
+      const HfvcApproach a = planner.plan(exact.parameters[i].hfvc);
+      EXPECT_GT(a.candidates_ik, 0) << exact.parameters[i].label << ": " << a.message;
+      ++kept;
+    }
+    for (const SkillParameter& p : loose.parameters) {  // stages 1-2 only: no IK
+      const HfvcParameter& h = p.hfvc;
+      bool clear = false;
+      for (int k : planner.gripper_clear_at_contact(h.contact_point, h.contact_normal))
+        clear = clear ||
+                planner.gripper_clear_when_carried(h.contact_point, h.contact_normal, k, h.subgoal);
+      refused_without += !clear;
+    }
+  }
+  EXPECT_GT(kept, 0);
+  EXPECT_GT(refused_without, 0);
+}
+
 // With the pick-and-place skill's own planner checking every grasp's entry, descent and lift,
 // each kept parameter's grasp is one execute_pick_place can pick with, and the set is the
 // cheap filter's minus exactly the grasps the planner rejects. Deep in the shelf and in a
