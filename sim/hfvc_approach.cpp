@@ -120,29 +120,25 @@ std::vector<HfvcApproachPlanner::CandidatePose> HfvcApproachPlanner::candidate_p
 // Stage 1: the gripper at the pre-contact pose (shelf and object, with the margin) and at the
 // contact, where the fingertips are at the contact (a low front contact is 1 cm above the
 // floor, a top contact next to a wall): they must not penetrate, the palm keeps the margin.
-CollisionReport HfvcApproachPlanner::check_at_contact(const CandidatePose& c) const {
+HfvcApproachPlanner::GripperReport HfvcApproachPlanner::check_at_contact(
+    const CandidatePose& c) const {
   const double m = options_.collision_margin;
-  CollisionReport r = checker_->check_gripper(c.pre, fingers(), m, true);
-  if (r.collides) {
-    r.robot_link = "hand at the pre-contact pose: " + r.robot_link;
-    return r;
-  }
-  r = checker_->check_gripper(c.contact, fingers(), m, false, 0.0);
-  if (r.collides) r.robot_link = "hand at the contact: " + r.robot_link;
-  return r;
+  GripperReport r{checker_->check_gripper(c.pre, fingers(), m, true),
+                  "hand at the pre-contact pose"};
+  if (r.collision.collides) return r;
+  return {checker_->check_gripper(c.contact, fingers(), m, false, 0.0), "hand at the contact"};
 }
 
 // Stage 2: carried rigidly with the object to the subgoal (the hand contact sticks).
-CollisionReport HfvcApproachPlanner::check_carried(const CandidatePose& c,
-                                                   const Pose& subgoal) const {
+HfvcApproachPlanner::GripperReport HfvcApproachPlanner::check_carried(const CandidatePose& c,
+                                                                      const Pose& subgoal) const {
   const Pose& T_O = scene_.object_pose;
-  CollisionReport r;
-  for (int k = 1; k <= options_.follow_samples && !r.collides; ++k) {
+  GripperReport r{{}, "hand carried to the subgoal"};
+  for (int k = 1; k <= options_.follow_samples && !r.collision.collides; ++k) {
     const double s = static_cast<double>(k) / options_.follow_samples;
     const Pose T = interpolate(T_O, subgoal, s) * T_O.inverse() * c.contact;
-    r = checker_->check_gripper(T, fingers(), options_.follow_margin, false, 0.0);
+    r.collision = checker_->check_gripper(T, fingers(), options_.follow_margin, false, 0.0);
   }
-  if (r.collides) r.robot_link = "hand carried to the subgoal: " + r.robot_link;
   return r;
 }
 
@@ -152,7 +148,7 @@ std::vector<int> HfvcApproachPlanner::gripper_clear_at_contact(
   const std::vector<CandidatePose> cands = candidate_poses(contact_point, contact_normal);
   std::vector<int> out;
   for (size_t i = 0; i < cands.size() && static_cast<int>(out.size()) < max_count; ++i)
-    if (!check_at_contact(cands[i]).collides) out.push_back(static_cast<int>(i));
+    if (!check_at_contact(cands[i]).collision.collides) out.push_back(static_cast<int>(i));
   return out;
 }
 
@@ -161,7 +157,7 @@ bool HfvcApproachPlanner::gripper_clear_when_carried(const Eigen::Vector3d& cont
                                                      int candidate, const Pose& subgoal) const {
   const std::vector<CandidatePose> cands = candidate_poses(contact_point, contact_normal);
   if (candidate < 0 || candidate >= static_cast<int>(cands.size())) return false;
-  return !check_carried(cands[static_cast<size_t>(candidate)], subgoal).collides;
+  return !check_carried(cands[static_cast<size_t>(candidate)], subgoal).collision.collides;
 }
 
 HfvcApproach HfvcApproachPlanner::plan(const HfvcParameter& p) const {
@@ -182,13 +178,13 @@ HfvcApproach HfvcApproachPlanner::plan(const HfvcParameter& p) const {
     const Pose& pre = cands[i].pre;
     const Eigen::Vector3d& touch = cands[i].touch;
     // 1-2: the gripper alone, no IK.
-    CollisionReport r = check_at_contact(cands[i]);
-    if (!r.collides) r = check_carried(cands[i], p.subgoal);
+    GripperReport r = check_at_contact(cands[i]);
+    if (!r.collision.collides) r = check_carried(cands[i], p.subgoal);
     char what[64];
     std::snprintf(what, sizeof what, "tilt %.0f roll %.0f: ", cd.tilt * 180 / M_PI,
                   cd.roll * 180 / M_PI);
-    if (r.collides) {
-      last = r.robot_link + " hits " + r.other;
+    if (r.collision.collides) {
+      last = std::string(r.stage) + ": " + r.collision.robot_link + " hits " + r.collision.other;
       best.rejections.push_back(what + last);
       continue;
     }

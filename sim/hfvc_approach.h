@@ -99,10 +99,14 @@ class HfvcApproachPlanner {
 
  private:
   struct CandidatePose;
+  struct GripperReport {
+    CollisionReport collision;
+    const char* stage = "";  // where it collides: "hand at the contact", ...
+  };
   std::vector<CandidatePose> candidate_poses(const Eigen::Vector3d& contact_point,
                                              const Eigen::Vector3d& contact_normal) const;
-  CollisionReport check_at_contact(const CandidatePose& c) const;
-  CollisionReport check_carried(const CandidatePose& c, const Pose& subgoal) const;
+  GripperReport check_at_contact(const CandidatePose& c) const;
+  GripperReport check_carried(const CandidatePose& c, const Pose& subgoal) const;
   double fingers() const;
 
   PlanningScene scene_;

@@ -54,9 +54,7 @@ std::string generator_json(const GenDataOptions& options);
 // 9: the shortened entry of 8 for pick-and-place grasps only (HFVC pre-contacts as in 7).
 // 10: a pick-and-place grasp counts for a placement only if the skill plans its transfer,
 // lowering and retreat there too (ReachOptions::exact_place_motion).
-// 11: HFVC contacts and carried hands checked with the skill's own gripper checks
-// (ReachOptions::skill_gripper_check).
-inline constexpr int kGenDataBehaviour = 11;
+inline constexpr int kGenDataBehaviour = 10;
 
 struct ShardRange {
   uint32_t index = 0, count = 1;

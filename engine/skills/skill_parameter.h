@@ -145,8 +145,11 @@ struct ReachOptions {
   // and the carried hand at the subgoal only. Without it the skill refused 2.3 HFVC actions
   // per task of no-pc with "no collision-free pre-contact pose" (docs/planning.md, 2026-12-23).
   // A contact keeps its first max_carried_poses clear candidates; a parameter needs one of them
-  // clear when carried.
-  bool skill_gripper_check = true;
+  // clear when carried. Off by default: on the 100-task suite it cut no-pc's HFVC refusals from
+  // 226 to 148 but solved 25 instead of 28 tasks (ours 23 instead of 24): the check judges the
+  // perceived pose, the skill the true one a few mm away, and some contacts it drops near walls
+  // worked (docs/planning.md, 2026-12-23).
+  bool skill_gripper_check = false;
   // Also run the HFVC skill's own approach planner (sim/hfvc_approach.h: the fingertip's
   // touching point on the contact, roll and IK branch for the whole carried motion, entry line)
   // on every parameter that passed, and drop those it rejects. Exact (what execute_hfvc will
