@@ -96,6 +96,7 @@ class BenchPlannerCommand : public Command {
         options.failure_cost = run_.failure_cost;
         options.min_probability = run_.min_probability;
         options.stable_pose_penalty = run_.stable_pose_penalty;
+        options.calibration = run_.calibration;
         options.skill.hfvc.solver = common.solver.empty() ? task.solver : common.solver;
         const MethodSetup setup = make_method_setup(task, options);
         if (!setup.ok()) {

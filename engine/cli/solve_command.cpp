@@ -56,6 +56,7 @@ class SolveCommand : public Command {
     options.failure_cost = run_.failure_cost;
     options.min_probability = run_.min_probability;
     options.stable_pose_penalty = run_.stable_pose_penalty;
+    options.calibration = run_.calibration;
     options.seed = common.seed_given ? common.seed : task.seed;
     options.record_logs = !png_.empty();
     // HFVC synthesis backend: --solver, else the task's `solver`.
@@ -97,6 +98,7 @@ class SolveCommand : public Command {
       j["remember_cost_to_go"] = options.remember_cost_to_go;
       j["min_probability"] = options.min_probability;
       j["stable_pose_penalty"] = options.stable_pose_penalty;
+      j["p_calibration"] = {options.calibration.scale, options.calibration.offset};
       write_json_file(common.json_path, j);
     }
     return r.success ? kExitOk : kExitTaskFailed;

@@ -10,6 +10,7 @@
 
 #include "engine/planner/method.h"
 #include "engine/planner/planner.h"
+#include "engine/planner/scorer.h"
 #include "geometry/input_error.h"
 
 namespace shelfplan::cli {
@@ -28,6 +29,7 @@ struct SolveRunOptions {
   FailureCost failure_cost = FailureCost::kReference;                 // --failure-cost
   double min_probability = PlannerOptions{}.min_probability;          // --min-probability
   double stable_pose_penalty = PlannerOptions{}.stable_pose_penalty;  // --stable-pose-penalty
+  ProbabilityCalibration calibration;                                 // --p-calibration
 };
 
 inline void add_model_options(CLI::App& app, SolveRunOptions* o) {
@@ -60,6 +62,16 @@ inline void add_failure_cost_option(CLI::App& app, SolveRunOptions* o) {
                  "Heuristic cost per 90 deg topple still between a state and the goal's stable "
                  "pose (default 1; 0 = the reference)")
       ->check(CLI::Range(0.0, 100.0));
+  app.add_option_function<std::vector<double>>(
+         "--p-calibration",
+         [o](const std::vector<double>& v) {
+           o->calibration = {v[0], v[1]};
+         },
+         "A,B: the learned model's HFVC probabilities become sigmoid(A*logit(p)+B) (Platt "
+         "scaling; fit A and B with `shelfplan calibrate`; default 1,0 = the model's own)")
+      ->expected(2)
+      ->delimiter(',')
+      ->check(CLI::Range(-100.0, 100.0));
 }
 
 inline void add_run_limit_options(CLI::App& app, SolveRunOptions* o) {
@@ -100,6 +112,9 @@ inline std::vector<std::string> solve_arguments(const SolveRunOptions& o) {
     args.insert(args.end(), {"--min-probability", std::to_string(o.min_probability)});
   if (o.stable_pose_penalty != PlannerOptions{}.stable_pose_penalty)
     args.insert(args.end(), {"--stable-pose-penalty", std::to_string(o.stable_pose_penalty)});
+  if (!o.calibration.identity())
+    args.insert(args.end(), {"--p-calibration", std::to_string(o.calibration.scale) + "," +
+                                                    std::to_string(o.calibration.offset)});
   return args;
 }
 

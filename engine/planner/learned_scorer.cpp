@@ -6,13 +6,15 @@
 #include "engine/planner/scorer.h"
 
 namespace shelfplan {
+
 namespace {
 
 constexpr double kPickPlaceP = 1.0;
 
 class LearnedScorer : public Scorer {
  public:
-  explicit LearnedScorer(precondition::PreconditionModel model) : model_(std::move(model)) {}
+  LearnedScorer(precondition::PreconditionModel model, ProbabilityCalibration calibration)
+      : model_(std::move(model)), calibration_(calibration) {}
   std::string name() const override { return "learned"; }
 
   ScoreResult score(const PlanningState& state, const std::vector<Action>& actions) override {
@@ -28,12 +30,13 @@ class LearnedScorer : public Scorer {
           std::string("learned scorer: ") + precondition::to_string(s.status) + ": " + s.message;
       return r;
     }
-    for (size_t k = 0; k < index.size(); ++k) r.p[index[k]] = s.p[k];
+    for (size_t k = 0; k < index.size(); ++k) r.p[index[k]] = calibration_(s.p[k]);
     return r;
   }
 
  private:
   precondition::PreconditionModel model_;
+  ProbabilityCalibration calibration_;
 };
 
 }  // namespace
@@ -49,7 +52,7 @@ std::unique_ptr<Scorer> make_learned_scorer(const ScorerConfig& config, std::str
              "needs none: no-pc, est-primitive)";
     return nullptr;
   }
-  return std::make_unique<LearnedScorer>(std::move(model));
+  return std::make_unique<LearnedScorer>(std::move(model), config.calibration);
 }
 
 }  // namespace shelfplan

@@ -67,6 +67,7 @@ MethodSetup make_method_setup(const TaskProblem& task, const SolveOptions& optio
   }
   ScorerConfig sc;
   sc.model_path = method_model_file(*s.method, options);
+  sc.calibration = options.calibration;
   sc.object = task.object;
   sc.shelf = task.shelf;
   sc.robot_base = robot_base_pose(task.robot);

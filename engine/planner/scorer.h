@@ -10,6 +10,7 @@
 
 #include "engine/planner/action.h"
 #include "engine/planner/planning_state.h"
+#include "engine/planner/probability_calibration.h"
 #include "geometry/scene.h"
 #include "sim/skill_options.h"
 
@@ -17,7 +18,8 @@ namespace shelfplan {
 
 // What a scorer may need to be built. Not every scorer reads every field.
 struct ScorerConfig {
-  std::string model_path;  // learned: the model file
+  std::string model_path;              // learned: the model file
+  ProbabilityCalibration calibration;  // learned: applied to the model's HFVC probabilities
   // est-primitive: the physical properties the robot is told (mass, frictions) and where it
   // stands; the shape comes from perception, never from here.
   ObjectSpec object;
