@@ -3,11 +3,13 @@
 // keeps its placement, and a missing or non-dyn model file is a setup error naming the file.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <random>
 
 #include "engine/planner/model_input.h"
 #include "engine/planner/replanning_loop.h"
+#include "engine/planner/scorer.h"
 #include "engine/planner/skill_action_generator.h"
 #include "engine/planner/transition_model.h"
 #include "engine/task_problem.h"
@@ -130,6 +132,33 @@ TEST(PlannerDyn, MethodLoadsItsModelFromTheDynOption) {
   ASSERT_TRUE(setup.ok()) << setup.error;
   EXPECT_EQ(setup.transition->name(), "dyn");
   EXPECT_EQ(setup.scorer->name(), "learned");
+}
+
+// --p-calibration reaches the learned scorer: its HFVC p are the model's through the Platt
+// map, pick-and-place keeps p = 1.
+TEST(PlannerDyn, LearnedScorerAppliesTheCalibrationToHfvcOnly) {
+  ScorerConfig config;
+  config.model_path = tiny_model(ModelVariant::kFull);
+  std::string error;
+  const std::unique_ptr<Scorer> own = make_scorer("learned", config, &error);
+  ASSERT_TRUE(own) << error;
+  config.calibration = {0.5, 1.0};
+  const std::unique_ptr<Scorer> calibrated = make_scorer("learned", config, &error);
+  ASSERT_TRUE(calibrated) << error;
+  std::mt19937_64 rng(5);
+  const PlanningState state = state_of(precondition::testing::synthetic_state(rng, 0.05));
+  const std::vector<Action> actions = actions_at(state.pose);
+  const shelfplan::ScoreResult a = own->score(state, actions),
+                               b = calibrated->score(state, actions);
+  ASSERT_TRUE(a.ok && b.ok) << a.message << b.message;
+  for (size_t i = 0; i < actions.size(); ++i) {
+    if (actions[i].kind == SkillKind::kPickPlace) {
+      EXPECT_EQ(b.p[i], 1.0);
+      continue;
+    }
+    const double z = std::log(a.p[i] / (1 - a.p[i]));
+    EXPECT_NEAR(b.p[i], 1 / (1 + std::exp(-(0.5 * z + 1.0))), 1e-9);
+  }
 }
 
 }  // namespace
