@@ -97,6 +97,7 @@ class BenchPlannerCommand : public Command {
         options.min_probability = run_.min_probability;
         options.stable_pose_penalty = run_.stable_pose_penalty;
         options.calibration = run_.calibration;
+        options.failure_penalty = run_.failure_penalty;
         options.skill.hfvc.solver = common.solver.empty() ? task.solver : common.solver;
         const MethodSetup setup = make_method_setup(task, options);
         if (!setup.ok()) {

@@ -57,6 +57,7 @@ class SolveCommand : public Command {
     options.min_probability = run_.min_probability;
     options.stable_pose_penalty = run_.stable_pose_penalty;
     options.calibration = run_.calibration;
+    options.failure_penalty = run_.failure_penalty;
     options.seed = common.seed_given ? common.seed : task.seed;
     options.record_logs = !png_.empty();
     // HFVC synthesis backend: --solver, else the task's `solver`.
@@ -99,6 +100,7 @@ class SolveCommand : public Command {
       j["min_probability"] = options.min_probability;
       j["stable_pose_penalty"] = options.stable_pose_penalty;
       j["p_calibration"] = {options.calibration.scale, options.calibration.offset};
+      j["failure_penalty"] = options.failure_penalty;
       write_json_file(common.json_path, j);
     }
     return r.success ? kExitOk : kExitTaskFailed;

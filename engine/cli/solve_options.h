@@ -30,6 +30,7 @@ struct SolveRunOptions {
   double min_probability = PlannerOptions{}.min_probability;          // --min-probability
   double stable_pose_penalty = PlannerOptions{}.stable_pose_penalty;  // --stable-pose-penalty
   ProbabilityCalibration calibration;                                 // --p-calibration
+  double failure_penalty = PlannerOptions{}.failure_penalty;          // --failure-penalty
 };
 
 inline void add_model_options(CLI::App& app, SolveRunOptions* o) {
@@ -61,6 +62,10 @@ inline void add_failure_cost_option(CLI::App& app, SolveRunOptions* o) {
   app.add_option("--stable-pose-penalty", o->stable_pose_penalty,
                  "Heuristic cost per 90 deg topple still between a state and the goal's stable "
                  "pose (default 1; 0 = the reference)")
+      ->check(CLI::Range(0.0, 100.0));
+  app.add_option("--failure-penalty", o->failure_penalty,
+                 "With --failure-cost reference: the heuristic's charge X in (1-p)*X for an action "
+                 "that fails (default 1, the reference's)")
       ->check(CLI::Range(0.0, 100.0));
   app.add_option_function<std::vector<double>>(
          "--p-calibration",
@@ -112,6 +117,8 @@ inline std::vector<std::string> solve_arguments(const SolveRunOptions& o) {
     args.insert(args.end(), {"--min-probability", std::to_string(o.min_probability)});
   if (o.stable_pose_penalty != PlannerOptions{}.stable_pose_penalty)
     args.insert(args.end(), {"--stable-pose-penalty", std::to_string(o.stable_pose_penalty)});
+  if (o.failure_penalty != PlannerOptions{}.failure_penalty)
+    args.insert(args.end(), {"--failure-penalty", std::to_string(o.failure_penalty)});
   if (!o.calibration.identity())
     args.insert(args.end(), {"--p-calibration", std::to_string(o.calibration.scale) + "," +
                                                     std::to_string(o.calibration.offset)});

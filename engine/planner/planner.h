@@ -67,6 +67,10 @@ struct PlannerOptions {
   // reference's; on the 100-task suite c = 1 took ours from 19 to 24 % (different stable pose
   // 4 -> 14 %) and no-pc from 28 to 29 %, c = 2 the same, c = 0.5 nothing (docs/planning.md).
   double stable_pose_penalty = 1;
+  // The reference's (1 - p) * 1: what the heuristic charges for the failure of an action
+  // (FailureCost::kReference). Its scale against D (metres + 0.5 rad) decides how many likely
+  // moves one unlikely action is worth.
+  double failure_penalty = 1;
 };
 
 enum class PlanStatus {

@@ -35,6 +35,7 @@ struct SolveOptions {
   // PlannerOptions::stable_pose_penalty
   double stable_pose_penalty = PlannerOptions{}.stable_pose_penalty;
   ProbabilityCalibration calibration;  // ScorerConfig::calibration (learned scorer)
+  double failure_penalty = PlannerOptions{}.failure_penalty;  // PlannerOptions::failure_penalty
   uint64_t seed = 0;
   bool record_logs = false;  // keep each execution's log (for --png)
   // Do not re-plan an action that was just executed from the same (perceived) pose without

@@ -177,7 +177,8 @@ class RtaStarPlanner : public Planner {
       child.step = {kept[i], p[i], poses[i]};
       const double d = pose_distance(state.pose, poses[i]);
       child.g = nodes_[id].g + d;
-      const double fail = options.failure_cost == FailureCost::kStayPut ? parent_to_goal + d : 1.0;
+      const double fail = options.failure_cost == FailureCost::kStayPut ? parent_to_goal + d
+                                                                        : options.failure_penalty;
       child.h = p[i] * (distance_to_go(problem, poses[i], result) + c * topples(poses[i])) +
                 (1 - p[i]) * (fail + c * parent_topples);
       if (id == 0) result->best_p = std::max(result->best_p, p[i]);

@@ -322,6 +322,19 @@ TEST(Planner, StayPutFailureCostPrefersProgressOverLikelihood) {
   EXPECT_DOUBLE_EQ(stay.steps[0].p, 0.5);
 }
 
+// The same with the reference's cost and a smaller failure penalty (0.1 instead of 1): 10 cm of
+// distance now outweigh the 0.2 of probability, and the move towards the goal is taken.
+TEST(Planner, SmallerFailurePenaltyPrefersProgressOverLikelihood) {
+  TowardsGoalIsRiskier scorer;
+  OneExpansionTowardsX t(scorer);
+  t.options.failure_penalty = 0.1;
+  const PlanResult r = t.plan();
+  ASSERT_EQ(r.status, PlanStatus::kBudgetExhausted) << r.message;
+  ASSERT_EQ(r.steps.size(), 1u);
+  EXPECT_NEAR(r.steps[0].predicted.translation().x(), 0.05, 1e-9);
+  EXPECT_DOUBLE_EQ(r.steps[0].p, 0.5);
+}
+
 class CertainScorer : public Scorer {
  public:
   std::string name() const override { return "certain"; }
