@@ -154,10 +154,14 @@ std::vector<int> HfvcApproachPlanner::gripper_clear_at_contact(
 
 bool HfvcApproachPlanner::gripper_clear_when_carried(const Eigen::Vector3d& contact_point,
                                                      const Eigen::Vector3d& contact_normal,
-                                                     int candidate, const Pose& subgoal) const {
+                                                     const std::vector<int>& candidates,
+                                                     const Pose& subgoal) const {
   const std::vector<CandidatePose> cands = candidate_poses(contact_point, contact_normal);
-  if (candidate < 0 || candidate >= static_cast<int>(cands.size())) return false;
-  return !check_carried(cands[static_cast<size_t>(candidate)], subgoal).collision.collides;
+  for (const int k : candidates)
+    if (k >= 0 && k < static_cast<int>(cands.size()) &&
+        !check_carried(cands[static_cast<size_t>(k)], subgoal).collision.collides)
+      return true;
+  return false;
 }
 
 HfvcApproach HfvcApproachPlanner::plan(const HfvcParameter& p) const {

@@ -88,14 +88,14 @@ class HfvcApproachPlanner {
   // Stages 1 and 2 alone (the gripper, no IK), split the way a parameter generator meets them:
   // the first `max_count` candidates (indices into this contact's list, in plan()'s order)
   // whose gripper passes stage 1 at this contact (object frame), which depends on the contact
-  // only, and whether one of them passes stage 2 carried to `subgoal`. plan() runs exactly
-  // these checks first.
+  // only, and whether one of `candidates` passes stage 2 carried to `subgoal`. plan() runs
+  // exactly these checks first.
   std::vector<int> gripper_clear_at_contact(const Eigen::Vector3d& contact_point,
                                             const Eigen::Vector3d& contact_normal,
                                             int max_count = 1 << 30) const;
   bool gripper_clear_when_carried(const Eigen::Vector3d& contact_point,
-                                  const Eigen::Vector3d& contact_normal, int candidate,
-                                  const Pose& subgoal) const;
+                                  const Eigen::Vector3d& contact_normal,
+                                  const std::vector<int>& candidates, const Pose& subgoal) const;
 
  private:
   struct CandidatePose;

@@ -63,6 +63,10 @@ struct PickPlaceMotionPlanner::Impl {
   std::vector<Eigen::Vector3d> points;  // the object's model points (carried-object check)
   std::vector<Plane> planes;
   std::vector<double> carry_clearance;  // per plane, what the carried object must keep from it
+  // plan_place's checker with the object at the last placement asked for: a generator asks
+  // for each ranked grasp of one placement in turn.
+  std::unique_ptr<CollisionChecker> last_at_place;
+  Pose last_placement = Pose::Identity();
   Impl(const PlanningScene& s, const SkillOptions& so, const PickPlaceOptions& ppo)
       : scene(s),
         o(so),
@@ -230,10 +234,14 @@ PickPlaceMotion PickPlaceMotionPlanner::plan_place(const PickPlaceMotion& pick,
     out.message = "no feasible pick to place from (" + pick.message + ")";
     return out;
   }
-  const CollisionChecker at_place(*impl_->scene.model, impl_->scene.robot_base, impl_->scene.shelf,
-                                  impl_->scene.object, placement);
+  Impl& m = *impl_;
+  if (!m.last_at_place || !m.last_placement.isApprox(placement, 0)) {
+    m.last_at_place = std::make_unique<CollisionChecker>(*m.scene.model, m.scene.robot_base,
+                                                         m.scene.shelf, m.scene.object, placement);
+    m.last_placement = placement;
+  }
   std::string why;
-  out.feasible = impl_->plan_place(pick.grasp, placement, at_place, &out, &why);
+  out.feasible = m.plan_place(pick.grasp, placement, *m.last_at_place, &out, &why);
   out.message = out.feasible ? "grasp " + pick.grasp.label : pick.grasp.label + ": " + why;
   return out;
 }

@@ -86,7 +86,8 @@ class PickPlaceMotionPlanner {
   PickPlaceMotion plan_pick(const Grasp& grasp) const;
   // The rest (transfer, lowering, retreat) to `placement`, continuing a feasible plan_pick()
   // result: plan() with that grasp is plan_pick() then plan_place(), so a parameter generator
-  // can check each placement without planning the pick again.
+  // can check each placement without planning the pick again. Keeps the collision checker of
+  // the last placement for the next call, so one planner is not for concurrent use.
   PickPlaceMotion plan_place(const PickPlaceMotion& pick, const Pose& placement) const;
 
  private:

@@ -110,10 +110,7 @@ void add_hfvc_parameters(const SkillContext& ctx, const ParameterOptions& o,
     for (const Contact& c : contacts) {
       const SurfacePoint& sp = data.grid[static_cast<size_t>(c.index)];
       if (skill_hand && o.reach.max_carried_poses > 0) {
-        const bool clear = std::any_of(c.gripper.begin(), c.gripper.end(), [&](int k) {
-          return skill_hand->gripper_clear_when_carried(sp.point, sp.normal, k, sg.pose);
-        });
-        if (!clear) {
+        if (!skill_hand->gripper_clear_when_carried(sp.point, sp.normal, c.gripper, sg.pose)) {
           ++set->filtered[FilterReason::kCarriedHandCollides];
           continue;
         }

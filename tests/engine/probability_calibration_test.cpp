@@ -31,11 +31,16 @@ TEST(ProbabilityCalibration, IdentityLeavesPAndTheMapIsMonotone) {
   EXPECT_TRUE(std::isfinite(c(0.0)) && std::isfinite(c(1.0)));
 }
 
-TEST(ProbabilityCalibration, FitRecoversTheGeneratingScaleAndOffset) {
+// The fit on 20,000 outcomes drawn with scale a and offset b.
+CalibrationFit fit_drawn(double a, double b) {
   std::vector<double> p;
   std::vector<bool> y;
-  draw(0.8, 0.6, 20000, &p, &y);
-  const CalibrationFit fit = fit_calibration(p, y);
+  draw(a, b, 20000, &p, &y);
+  return fit_calibration(p, y);
+}
+
+TEST(ProbabilityCalibration, FitRecoversTheGeneratingScaleAndOffset) {
+  const CalibrationFit fit = fit_drawn(0.8, 0.6);
   ASSERT_TRUE(fit.ok()) << fit.message;
   EXPECT_NEAR(fit.calibration.scale, 0.8, 0.05);
   EXPECT_NEAR(fit.calibration.offset, 0.6, 0.05);
@@ -43,10 +48,7 @@ TEST(ProbabilityCalibration, FitRecoversTheGeneratingScaleAndOffset) {
 }
 
 TEST(ProbabilityCalibration, AlreadyCalibratedStaysNearTheIdentity) {
-  std::vector<double> p;
-  std::vector<bool> y;
-  draw(1.0, 0.0, 20000, &p, &y);
-  const CalibrationFit fit = fit_calibration(p, y);
+  const CalibrationFit fit = fit_drawn(1.0, 0.0);
   ASSERT_TRUE(fit.ok()) << fit.message;
   EXPECT_NEAR(fit.calibration.scale, 1.0, 0.05);
   EXPECT_NEAR(fit.calibration.offset, 0.0, 0.05);

@@ -468,11 +468,9 @@ TEST(SkillParameters, SkillGripperCheckKeepsOnlyParametersTheSkillsHandClears) {
     }
     for (const SkillParameter& p : loose.parameters) {  // stages 1-2 only: no IK
       const HfvcParameter& h = p.hfvc;
-      bool clear = false;
-      for (int k : planner.gripper_clear_at_contact(h.contact_point, h.contact_normal))
-        clear = clear ||
-                planner.gripper_clear_when_carried(h.contact_point, h.contact_normal, k, h.subgoal);
-      refused_without += !clear;
+      refused_without += !planner.gripper_clear_when_carried(
+          h.contact_point, h.contact_normal,
+          planner.gripper_clear_at_contact(h.contact_point, h.contact_normal), h.subgoal);
     }
   }
   EXPECT_GT(kept, 0);

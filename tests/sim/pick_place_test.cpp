@@ -415,7 +415,9 @@ TEST(PickPlaceSkill, PickThenPlacePlanIsTheWholePlan) {
       const PickPlaceMotion place = planner.plan_place(pick, placement);
       SCOPED_TRACE(g.label + ": " + all.message + " / " + place.message);
       EXPECT_EQ(place.feasible, all.feasible);
-      if (!pick.feasible) EXPECT_FALSE(place.feasible);
+      if (!pick.feasible) {
+        EXPECT_FALSE(place.feasible);
+      }
       if (all.feasible) {
         ++feasible;
         EXPECT_EQ(place.transfer.size(), all.transfer.size());
