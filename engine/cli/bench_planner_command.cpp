@@ -90,14 +90,8 @@ class BenchPlannerCommand : public Command {
       for (const std::string& m : methods) {
         SolveOptions options;
         options.method = m;
-        options.model_path = run_.model;
-        options.dyn_model_path = run_.dyn_model;
         options.seed = seed;
-        options.failure_cost = run_.failure_cost;
-        options.min_probability = run_.min_probability;
-        options.stable_pose_penalty = run_.stable_pose_penalty;
-        options.calibration = run_.calibration;
-        options.failure_penalty = run_.failure_penalty;
+        apply_model_and_heuristic(run_, &options);
         options.skill.hfvc.solver = common.solver.empty() ? task.solver : common.solver;
         const MethodSetup setup = make_method_setup(task, options);
         if (!setup.ok()) {

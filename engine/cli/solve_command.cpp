@@ -46,18 +46,12 @@ class SolveCommand : public Command {
     }
     SolveOptions options;
     options.method = method_;
-    options.model_path = run_.model;
-    options.dyn_model_path = run_.dyn_model;
+    apply_model_and_heuristic(run_, &options);
     options.max_actions = run_.max_actions > 0 ? run_.max_actions : task.planner.max_replans;
     options.time_limit_s = run_.time_limit_s;
     options.max_unexecuted = run_.max_unexecuted;
     options.avoid_failed_attempts = !run_.repeat_failures;
     options.remember_cost_to_go = !run_.forget_visited;
-    options.failure_cost = run_.failure_cost;
-    options.min_probability = run_.min_probability;
-    options.stable_pose_penalty = run_.stable_pose_penalty;
-    options.calibration = run_.calibration;
-    options.failure_penalty = run_.failure_penalty;
     options.seed = common.seed_given ? common.seed : task.seed;
     options.record_logs = !png_.empty();
     // HFVC synthesis backend: --solver, else the task's `solver`.

@@ -10,6 +10,7 @@
 
 #include "engine/planner/method.h"
 #include "engine/planner/planner.h"
+#include "engine/planner/replanning_loop.h"
 #include "engine/planner/scorer.h"
 #include "geometry/input_error.h"
 
@@ -98,6 +99,19 @@ inline void add_run_limit_options(CLI::App& app, SolveRunOptions* o) {
                "Plan from every state as if it were new: no Real-time A* memory of the "
                "cost-to-go at states the loop has left (remembered by default)");
   add_failure_cost_option(app, o);
+}
+
+// The model files and the heuristic's options into a planning run's SolveOptions: solve and
+// bench-planner share these lines so that a new heuristic option cannot reach one and not the
+// other.
+inline void apply_model_and_heuristic(const SolveRunOptions& o, SolveOptions* s) {
+  s->model_path = o.model;
+  s->dyn_model_path = o.dyn_model;
+  s->failure_cost = o.failure_cost;
+  s->min_probability = o.min_probability;
+  s->stable_pose_penalty = o.stable_pose_penalty;
+  s->calibration = o.calibration;
+  s->failure_penalty = o.failure_penalty;
 }
 
 // The same options as `shelfplan solve` arguments (eval's workers).
