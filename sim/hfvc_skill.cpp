@@ -98,7 +98,7 @@ Outcome execute_hfvc(World& world, const HfvcParameter& p, const SkillOptions& o
   // hand's way to the pre-contact pose and through the whole motion (sim/hfvc_approach.h).
   run.set_phase("plan");
   const HfvcProblem problem = hfvc_skill_problem(world, p, o, run.estimate_object_pose());
-  HfvcSynthesizer synth(problem, o.hfvc);
+  HfvcSynthesizer synth(problem, hfvc_skill_synthesis_options(problem, o));
   auto arrived = [&](const Pose& est) {
     return (est.translation() - p.subgoal.translation()).norm() < o.arrived_position &&
            rotation_angle(est.linear().transpose() * p.subgoal.linear()) < o.arrived_rotation;

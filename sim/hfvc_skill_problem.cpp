@@ -1,5 +1,8 @@
 #include "sim/hfvc_skill_problem.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "sim/hfvc_skill.h"
 #include "sim/world.h"
 
@@ -40,9 +43,24 @@ HfvcProblem hfvc_skill_problem(const World& world, const HfvcParameter& p, const
   return hfvc_skill_problem(hfvc_skill_scene(world), p, o, current);
 }
 
+HfvcOptions hfvc_skill_synthesis_options(const HfvcProblem& problem, const SkillOptions& o) {
+  HfvcOptions h = o.hfvc;
+  if (!std::isfinite(o.pivot_max_angular_acceleration)) return h;
+  const Eigen::Matrix3d R = problem.current.linear().transpose() * problem.subgoal.linear();
+  // Same stable pose: the world's up axis stays within 20 degrees in the object's frame.
+  const Eigen::Vector3d up_current = problem.current.linear().transpose().col(2);
+  const Eigen::Vector3d up_subgoal = problem.subgoal.linear().transpose().col(2);
+  const bool same_stable_pose = up_current.dot(up_subgoal) > std::cos(20.0 * M_PI / 180);
+  if (same_stable_pose && rotation_angle(R) > o.pivot_turn)
+    h.force.max_angular_acceleration =
+        std::min(h.force.max_angular_acceleration, o.pivot_max_angular_acceleration);
+  return h;
+}
+
 HfvcCommand hfvc_start_synthesis(const HfvcSkillScene& scene, const HfvcParameter& p,
                                  const SkillOptions& o, const Pose& current) {
-  HfvcSynthesizer synth(hfvc_skill_problem(scene, p, o, current), o.hfvc);
+  const HfvcProblem problem = hfvc_skill_problem(scene, p, o, current);
+  HfvcSynthesizer synth(problem, hfvc_skill_synthesis_options(problem, o));
   return synth.synthesize(current);
 }
 

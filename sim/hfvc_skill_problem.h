@@ -37,6 +37,11 @@ HfvcProblem hfvc_skill_problem(const HfvcSkillScene& scene, const HfvcParameter&
 HfvcProblem hfvc_skill_problem(const World& world, const HfvcParameter& parameter,
                                const SkillOptions& options, const Pose& current);
 
+// The synthesis options for `problem`: SkillOptions::hfvc, with the pivot bound
+// (SkillOptions::pivot_max_angular_acceleration) when the problem turns the object in its
+// stable pose. The skill and the parameter generator's start check both take them from here.
+HfvcOptions hfvc_skill_synthesis_options(const HfvcProblem& problem, const SkillOptions& options);
+
 // The skill's first synthesis, before it moves: ok, or why not (HfvcCommand's status/message).
 HfvcCommand hfvc_start_synthesis(const HfvcSkillScene& scene, const HfvcParameter& parameter,
                                  const SkillOptions& options, const Pose& current);

@@ -1,4 +1,5 @@
 #pragma once
+#include <limits>
 // Options shared by the skill executions (HFVC, pick-and-place) and the execution log.
 #include <Eigen/Core>
 #include <cstdint>
@@ -96,6 +97,13 @@ struct SkillOptions {
   // bottle 2 mm from its subgoal): joint 5's torque (12 N m) clipped and a reached subgoal became
   // a fault. A larger synthesis is a near-singular spike rather than a plan.
   double max_hand_force = 40.0;  // N
+  // A pivot (a turn of more than pivot_turn in the same stable pose) is synthesised with the
+  // object's angular acceleration bounded per axis (ForceQpOptions::max_angular_acceleration):
+  // unbounded, the quasi-dynamic force QP "balances" the tipping moment of the finger's drag by
+  // a large predicted turn acceleration and commands a press too light to turn the object
+  // (docs/sim.md, "Why pivots fail"). +inf = unbounded, as every other motion.
+  double pivot_max_angular_acceleration = std::numeric_limits<double>::infinity();  // rad/s^2
+  double pivot_turn = 10.0 * M_PI / 180;                                            // rad
   // After the skill.
   // Before the retreat the hand is braked to rest where it is (a hold on its current pose), at
   // most brake_time_limit: retreating from a hand still moving with the push carried its

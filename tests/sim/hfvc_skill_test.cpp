@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "geometry/catalogue.h"
@@ -177,6 +178,74 @@ TEST(HfvcSkill, TheSynthesisAssumesAFingertipPatch) {
   const HfvcCommand with_point = HfvcSynthesizer(single, o.hfvc).synthesize(spec.object_pose);
   ASSERT_TRUE(with_point.ok()) << with_point.message;
   EXPECT_FALSE(with_point.diagnostics.well_posed);
+}
+
+// A 10 cm tall box on open floor, the finger on its top face `offset` along x from the centre:
+// a top pivot, -x and `yaw_deg` about the vertical (docs/sim.md, "Why pivots fail").
+HfvcProblem top_pivot_problem(const SkillOptions& o, double yaw_deg, double offset = 0.0) {
+  WorldSpec spec = standard_world_spec();
+  spec.object.primitive = Primitive::cuboid(0.09, 0.06, 0.10);
+  spec.object.mass = 0.3;
+  spec.object_pose.translation() << 0.0, 0.0, 0.05;
+  const World world(spec);
+  HfvcParameter p;
+  p.contact_point << offset, 0.0, 0.05;
+  p.contact_normal << 0, 0, 1;
+  p.subgoal = spec.object_pose;
+  p.subgoal.translation().x() -= 0.06;
+  p.subgoal.linear() =
+      Eigen::AngleAxisd(yaw_deg * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return hfvc_skill_problem(world, p, o, spec.object_pose);
+}
+
+TEST(HfvcSkill, ThePivotBoundAppliesToTurnsInTheSameStablePoseOnly) {
+  SkillOptions o;
+  o.pivot_max_angular_acceleration = 0.5;
+  const HfvcProblem pivot = top_pivot_problem(o, 30);
+  EXPECT_DOUBLE_EQ(hfvc_skill_synthesis_options(pivot, o).force.max_angular_acceleration, 0.5);
+  // A slide (no turn) and a topple (a turn that changes the stable pose) keep the default.
+  const HfvcProblem slide = top_pivot_problem(o, 0);
+  EXPECT_FALSE(
+      std::isfinite(hfvc_skill_synthesis_options(slide, o).force.max_angular_acceleration));
+  HfvcProblem topple = slide;
+  topple.subgoal.linear() =
+      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  EXPECT_FALSE(
+      std::isfinite(hfvc_skill_synthesis_options(topple, o).force.max_angular_acceleration));
+  // Off (the default): the skill's options unchanged for a pivot too.
+  const SkillOptions off;
+  EXPECT_FALSE(std::isfinite(hfvc_skill_synthesis_options(top_pivot_problem(off, 30), off)
+                                 .force.max_angular_acceleration));
+}
+
+TEST(HfvcSkill, BoundedPivotAccelerationCommandsAFirmerPress) {
+  // Unbounded, the quasi-dynamic force QP balances the drag's tipping moment with a predicted
+  // turn acceleration and asks for a light press; bounded, the press must carry it.
+  SkillOptions o;
+  const HfvcProblem problem = top_pivot_problem(o, 30);
+  const HfvcCommand loose = HfvcSynthesizer(problem, hfvc_skill_synthesis_options(problem, o))
+                                .synthesize(problem.current);
+  o.pivot_max_angular_acceleration = 0.5;
+  const HfvcCommand bounded = HfvcSynthesizer(problem, hfvc_skill_synthesis_options(problem, o))
+                                  .synthesize(problem.current);
+  ASSERT_TRUE(loose.ok()) << loose.message;
+  ASSERT_TRUE(bounded.ok()) << bounded.message;
+  ASSERT_EQ(loose.n_f, 1);
+  ASSERT_EQ(bounded.n_f, 1);
+  // Measured: 9.7 N unbounded, 23.8 N bounded.
+  EXPECT_GT(std::abs(bounded.eta_f(0)), 1.5 * std::abs(loose.eta_f(0)))
+      << "loose " << loose.eta_f.transpose() << ", bounded " << bounded.eta_f.transpose();
+  EXPECT_LE(bounded.acceleration.tail<3>().cwiseAbs().maxCoeff(), 0.5 + 1e-6);
+  // The finger 3 cm behind the centre: unbounded a 2.5 N press is "ok"; bounded, no forces
+  // turn the box with so small a lever, so the generator's start check drops the parameter.
+  SkillOptions off;
+  const HfvcProblem behind = top_pivot_problem(off, 30, -0.03);
+  EXPECT_TRUE(HfvcSynthesizer(behind, hfvc_skill_synthesis_options(behind, off))
+                  .synthesize(behind.current)
+                  .ok());
+  EXPECT_FALSE(HfvcSynthesizer(behind, hfvc_skill_synthesis_options(behind, o))
+                   .synthesize(behind.current)
+                   .ok());
 }
 
 TEST(HfvcSkill, ContactModesDoNotFlipUnderPoseEstimateNoise) {
