@@ -5,8 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-#include <chrono>
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -167,8 +165,7 @@ TEST(Labels, ANoApproachOrAFailedSynthesisCostsMilliseconds) {
   const Outcome out = execute_hfvc(world, it->parameter, SkillOptions{});
   EXPECT_FALSE(out.preconditions_satisfied);
   EXPECT_TRUE(out.has_fault(Fault::kSynthesisFailed)) << out.message;
-  EXPECT_EQ(out.steps, 0);
-  EXPECT_LT(out.cpu_time_s, 0.05);
+  EXPECT_EQ(out.steps, 0);  // decided before simulating a step (its time: tests/bench/sim_bench)
 }
 
 TEST(Labels, TheApproachPlannerAgreesWithTheSkill) {
@@ -186,20 +183,11 @@ TEST(Labels, TheApproachPlannerAgreesWithTheSkill) {
   const Outcome out = execute_hfvc(world, p, SkillOptions{});
   EXPECT_EQ(out.status, ExecutionStatus::kNoApproach) << out.message;
   EXPECT_EQ(out.steps, 0);
-  // A feasible one is planned in milliseconds.
+  // A feasible one is planned (how long it takes: tests/bench/sim_bench, not a timed test).
   World world2(push_box_world_spec());
-  const auto t0 = std::chrono::steady_clock::now();
   const HfvcApproachPlanner planner(planning_scene(world2), SkillOptions{});
-  const auto t1 = std::chrono::steady_clock::now();
   const HfvcApproach b = planner.plan(front_push_parameter(push_box_world_spec(), 0.05));
-  const auto t2 = std::chrono::steady_clock::now();
-  const double build_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
-  const double plan_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
   EXPECT_TRUE(b.feasible) << b.message;
-  EXPECT_LT(build_ms, 50);
-  EXPECT_LT(plan_ms, 200);
-  std::printf("approach planner: built in %.1f ms, one feasible plan in %.1f ms\n", build_ms,
-              plan_ms);
 }
 
 TEST(Labels, HeldOutStyleSubset) {
