@@ -158,7 +158,7 @@ TEST(Labels, ASlideWhoseForceTakesOneSecondIsNotStoppedEarly) {
       << out.message;
 }
 
-TEST(Labels, ANoApproachOrAFailedSynthesisCostsMilliseconds) {
+TEST(Labels, AFailedStartSynthesisSimulatesNothing) {
   const LabelCase* it = find_label_case("box-pull-with-a-push-contact");
   ASSERT_NE(it, nullptr);
   World world(it->spec, it->world);
