@@ -32,6 +32,7 @@ struct SolveRunOptions {
   double stable_pose_penalty = PlannerOptions{}.stable_pose_penalty;  // --stable-pose-penalty
   ProbabilityCalibration calibration;                                 // --p-calibration
   double failure_penalty = PlannerOptions{}.failure_penalty;          // --failure-penalty
+  bool commit_when_depth_limited = false;                             // --commit-depth-limited
 };
 
 inline void add_model_options(CLI::App& app, SolveRunOptions* o) {
@@ -68,6 +69,9 @@ inline void add_failure_cost_option(CLI::App& app, SolveRunOptions* o) {
                  "With --failure-cost reference: the heuristic's charge X in (1-p)*X for an action "
                  "that fails (default 1, the reference's)")
       ->check(CLI::Range(0.0, 100.0));
+  app.add_flag("--commit-depth-limited", o->commit_when_depth_limited,
+               "When every node within the depth limit is expanded without reaching the goal, "
+               "execute the first action towards the best node instead of stopping (no_plan)");
   app.add_option_function<std::vector<double>>(
          "--p-calibration",
          [o](const std::vector<double>& v) {
@@ -112,6 +116,7 @@ inline void apply_model_and_heuristic(const SolveRunOptions& o, SolveOptions* s)
   s->stable_pose_penalty = o.stable_pose_penalty;
   s->calibration = o.calibration;
   s->failure_penalty = o.failure_penalty;
+  s->commit_when_depth_limited = o.commit_when_depth_limited;
 }
 
 // The same options as `shelfplan solve` arguments (eval's workers).
@@ -133,6 +138,7 @@ inline std::vector<std::string> solve_arguments(const SolveRunOptions& o) {
     args.insert(args.end(), {"--stable-pose-penalty", std::to_string(o.stable_pose_penalty)});
   if (o.failure_penalty != PlannerOptions{}.failure_penalty)
     args.insert(args.end(), {"--failure-penalty", std::to_string(o.failure_penalty)});
+  if (o.commit_when_depth_limited) args.push_back("--commit-depth-limited");
   if (!o.calibration.identity())
     args.insert(args.end(), {"--p-calibration", std::to_string(o.calibration.scale) + "," +
                                                     std::to_string(o.calibration.offset)});

@@ -89,6 +89,7 @@ MethodSetup make_method_setup(const TaskProblem& task, const SolveOptions& optio
   s.planner_options.min_probability = options.min_probability;
   s.planner_options.stable_pose_penalty = options.stable_pose_penalty;
   s.planner_options.failure_penalty = options.failure_penalty;
+  s.planner_options.commit_when_depth_limited = options.commit_when_depth_limited;
   return s;
 }
 

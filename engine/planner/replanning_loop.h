@@ -36,6 +36,8 @@ struct SolveOptions {
   double stable_pose_penalty = PlannerOptions{}.stable_pose_penalty;
   ProbabilityCalibration calibration;  // ScorerConfig::calibration (learned scorer)
   double failure_penalty = PlannerOptions{}.failure_penalty;  // PlannerOptions::failure_penalty
+  // PlannerOptions::commit_when_depth_limited
+  bool commit_when_depth_limited = PlannerOptions{}.commit_when_depth_limited;
   uint64_t seed = 0;
   bool record_logs = false;  // keep each execution's log (for --png)
   // Do not re-plan an action that was just executed from the same (perceived) pose without
