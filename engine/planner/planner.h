@@ -57,7 +57,8 @@ struct PlannerOptions {
   // path to the best node (status depth_limited) instead of nothing (no_plan), as real-time
   // search commits to a first action whenever it has one. Off: on the 100-task suite it left
   // success unchanged (ours 9 %, no-pc 12 %) and raised plan time per task from 6.5 to 10.6 s
-  // (docs/planning.md, 2026-12-21).
+  // (docs/planning.md, 2026-12-21); re-measured 2026-12-23: ours 24 -> 25 %, no-pc 28 -> 30 %,
+  // none lost, within the noise. On, an unreachable goal would cost the loop all its actions.
   bool commit_when_depth_limited = false;
   // Added to the heuristic per 90 deg topple still between a state and the goal's stable pose
   // (GoalTest::stable_pose_changes), on both branches: h = p * (D(child, goal) + c * k(child))
