@@ -497,8 +497,13 @@ TEST(Planner, TimeBudgetIsRespected) {
   const PlanResult r = f.planner->plan(f.problem, o);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(r.status, PlanStatus::kBudgetExhausted);
-  EXPECT_LT(wall, 0.2 + 0.1);  // the budget plus at most one scoring call
+  // Each expansion scores once, and a scoring call takes at least 50 ms however loaded the
+  // machine: within 0.2 s at most 4 calls start before the deadline, plus the one it overran.
   EXPECT_GE(r.expansions, 2);
+  EXPECT_LE(r.expansions, 5);
+  // The 1000 expansions allowed would take >= 50 s; a shared machine may add to the 0.25 s
+  // (budget plus one call) that a quiet one takes, hence the margin.
+  EXPECT_LT(wall, 1.0);
 }
 
 TEST(Planner, StartAtTheGoalNeedsNoAction) {
