@@ -105,7 +105,8 @@ Outcome execute_hfvc(World& world, const HfvcParameter& p, const SkillOptions& o
   };
   {
     const auto s0 = std::chrono::steady_clock::now();
-    const HfvcCommand first = synth.synthesize(problem.current);
+    HfvcCommand first = synth.synthesize(problem.current);
+    refuse_press_above_cap(o, &first);
     out.synthesis_time_s +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
     ++out.syntheses;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "sim/hfvc_skill.h"
 #include "sim/world.h"
@@ -57,11 +58,23 @@ HfvcOptions hfvc_skill_synthesis_options(const HfvcProblem& problem, const Skill
   return h;
 }
 
+void refuse_press_above_cap(const SkillOptions& o, HfvcCommand* cmd) {
+  if (!o.refuse_start_press_above_cap || !cmd->ok() || cmd->eta_f.size() == 0) return;
+  if (cmd->eta_f.norm() <= o.max_hand_force) return;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "needs a press of %.1f N, above the hand's %.0f N cap",
+                cmd->eta_f.norm(), o.max_hand_force);
+  cmd->status = HfvcStatus::kInfeasibleForce;
+  cmd->message = buf;
+}
+
 HfvcCommand hfvc_start_synthesis(const HfvcSkillScene& scene, const HfvcParameter& p,
                                  const SkillOptions& o, const Pose& current) {
   const HfvcProblem problem = hfvc_skill_problem(scene, p, o, current);
   HfvcSynthesizer synth(problem, hfvc_skill_synthesis_options(problem, o));
-  return synth.synthesize(current);
+  HfvcCommand cmd = synth.synthesize(current);
+  refuse_press_above_cap(o, &cmd);
+  return cmd;
 }
 
 }  // namespace shelfplan

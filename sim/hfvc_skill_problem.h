@@ -42,6 +42,11 @@ HfvcProblem hfvc_skill_problem(const World& world, const HfvcParameter& paramete
 // stable pose. The skill and the parameter generator's start check both take them from here.
 HfvcOptions hfvc_skill_synthesis_options(const HfvcProblem& problem, const SkillOptions& options);
 
+// With SkillOptions::refuse_start_press_above_cap, an ok start command whose press exceeds
+// SkillOptions::max_hand_force becomes infeasible_force: the skill's cap would hold the whole
+// motion below what the synthesis needs.
+void refuse_press_above_cap(const SkillOptions& options, HfvcCommand* command);
+
 // The skill's first synthesis, before it moves: ok, or why not (HfvcCommand's status/message).
 HfvcCommand hfvc_start_synthesis(const HfvcSkillScene& scene, const HfvcParameter& parameter,
                                  const SkillOptions& options, const Pose& current);

@@ -97,6 +97,10 @@ struct SkillOptions {
   // bottle 2 mm from its subgoal): joint 5's torque (12 N m) clipped and a reached subgoal became
   // a fault. A larger synthesis is a near-singular spike rather than a plan.
   double max_hand_force = 40.0;  // N
+  // The start synthesis (the generator's check, and the skill's before it moves) refuses a
+  // command whose press exceeds max_hand_force: the cap would then hold the whole motion below
+  // what the synthesis needs (a slender box dragged from its top needs ~68 N not to tip).
+  bool refuse_start_press_above_cap = false;
   // A pivot (a turn of more than pivot_turn in the same stable pose) is synthesised with the
   // object's angular acceleration bounded per axis (ForceQpOptions::max_angular_acceleration):
   // unbounded, the quasi-dynamic force QP "balances" the tipping moment of the finger's drag by

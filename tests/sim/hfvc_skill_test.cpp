@@ -248,6 +248,36 @@ TEST(HfvcSkill, BoundedPivotAccelerationCommandsAFirmerPress) {
                    .ok());
 }
 
+TEST(HfvcSkill, AStartPressAboveTheCapCanBeRefused) {
+  // The demo's sugar box (3.9 x 8.9 x 14 cm) dragged 8.9 cm along y by a finger on its top 2.2 cm
+  // behind the centre: mu * h = 7 cm against 4.45 cm to the leading edge, so only a hard press
+  // behind the centre keeps it from tipping (the force QP asks for ~68 N; the hand caps 40 N).
+  WorldSpec spec = standard_world_spec();
+  spec.object.primitive = Primitive::cuboid(0.039, 0.089, 0.14);
+  spec.object.mass = 0.41;
+  spec.object.friction = 0.5;
+  spec.object_pose.translation() << 0.0, 0.05, 0.07;
+  World world(spec);
+  HfvcParameter p;
+  p.contact_point << -0.0097, -0.0222, 0.07;
+  p.contact_normal << 0, 0, 1;
+  p.subgoal = spec.object_pose;
+  p.subgoal.translation().y() += 0.089;
+  SkillOptions o;
+  const HfvcCommand loose = hfvc_start_synthesis(hfvc_skill_scene(world), p, o, spec.object_pose);
+  ASSERT_TRUE(loose.ok()) << loose.message;
+  EXPECT_GT(loose.eta_f.norm(), o.max_hand_force);
+  o.refuse_start_press_above_cap = true;
+  const HfvcCommand refused = hfvc_start_synthesis(hfvc_skill_scene(world), p, o, spec.object_pose);
+  EXPECT_EQ(refused.status, HfvcStatus::kInfeasibleForce);
+  EXPECT_NE(refused.message.find("above the hand's 40 N cap"), std::string::npos)
+      << refused.message;
+  // The skill refuses it the same way, before a simulated step.
+  const Outcome out = execute_hfvc(world, p, o);
+  EXPECT_TRUE(out.has_fault(Fault::kSynthesisFailed)) << out.message;
+  EXPECT_EQ(out.steps, 0);
+}
+
 TEST(HfvcSkill, ContactModesDoNotFlipUnderPoseEstimateNoise) {
   // A box pushed along the right wall it stands 1 mm from: with 0.7 mm of pose-estimate noise
   // per axis, the library's 0.5 mm stick/separation tolerances flip the wall and floor contacts
