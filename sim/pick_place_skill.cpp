@@ -235,7 +235,7 @@ PickPlaceMotion PickPlaceMotionPlanner::plan_place(const PickPlaceMotion& pick,
     return out;
   }
   Impl& m = *impl_;
-  if (!m.last_at_place || !m.last_placement.isApprox(placement, 0)) {
+  if (!m.last_at_place || m.last_placement.matrix() != placement.matrix()) {
     m.last_at_place = std::make_unique<CollisionChecker>(*m.scene.model, m.scene.robot_base,
                                                          m.scene.shelf, m.scene.object, placement);
     m.last_placement = placement;

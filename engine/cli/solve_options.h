@@ -32,7 +32,8 @@ struct SolveRunOptions {
   double stable_pose_penalty = PlannerOptions{}.stable_pose_penalty;  // --stable-pose-penalty
   ProbabilityCalibration calibration;                                 // --p-calibration
   double failure_penalty = PlannerOptions{}.failure_penalty;          // --failure-penalty
-  bool commit_when_depth_limited = false;                             // --commit-depth-limited
+  bool commit_when_depth_limited =
+      PlannerOptions{}.commit_when_depth_limited;  // --commit-depth-limited
 };
 
 inline void add_model_options(CLI::App& app, SolveRunOptions* o) {

@@ -122,13 +122,21 @@ TEST(HfvcSkill, AssumedHandFrictionStaysAboveTheFloorsWhenThePadsCan) {
   EXPECT_DOUBLE_EQ(assumed_hand_friction(0.5, 0.6, 0.5), 0.25);  // pads cannot drag: as is
 }
 
+// The standard world with a box of `size` (m), `mass` (kg) and floor friction 0.5 resting at
+// `position` (its centre).
+WorldSpec box_world_spec(const Eigen::Vector3d& size, double mass,
+                         const Eigen::Vector3d& position) {
+  WorldSpec spec = standard_world_spec();
+  spec.object.primitive = Primitive::cuboid(size.x(), size.y(), size.z());
+  spec.object.mass = mass;
+  spec.object.friction = 0.5;
+  spec.object_pose.translation() = position;
+  return spec;
+}
+
 TEST(HfvcSkill, PivotAgainstTheBackWallRotatesABox) {
   // problems/hfvc/box_pivot_wall.yaml: a cracker box tipped about its bottom back edge.
-  WorldSpec spec = standard_world_spec();
-  spec.object.primitive = Primitive::cuboid(0.06, 0.158, 0.21);
-  spec.object.mass = 0.411;
-  spec.object.friction = 0.5;
-  spec.object_pose.translation() << 0.098176, 0, 0.105;
+  const WorldSpec spec = box_world_spec({0.06, 0.158, 0.21}, 0.411, {0.098176, 0, 0.105});
   World world(spec);
   HfvcParameter p;
   p.contact_point << -0.03, 0, 0.07;
@@ -183,10 +191,7 @@ TEST(HfvcSkill, TheSynthesisAssumesAFingertipPatch) {
 // A 10 cm tall box on open floor, the finger on its top face `offset` along x from the centre:
 // a top pivot, -x and `yaw_deg` about the vertical (docs/sim.md, "Why pivots fail").
 HfvcProblem top_pivot_problem(const SkillOptions& o, double yaw_deg, double offset = 0.0) {
-  WorldSpec spec = standard_world_spec();
-  spec.object.primitive = Primitive::cuboid(0.09, 0.06, 0.10);
-  spec.object.mass = 0.3;
-  spec.object_pose.translation() << 0.0, 0.0, 0.05;
+  const WorldSpec spec = box_world_spec({0.09, 0.06, 0.10}, 0.3, {0.0, 0.0, 0.05});
   const World world(spec);
   HfvcParameter p;
   p.contact_point << offset, 0.0, 0.05;
@@ -252,11 +257,7 @@ TEST(HfvcSkill, AStartPressAboveTheCapCanBeRefused) {
   // The demo's sugar box (3.9 x 8.9 x 14 cm) dragged 8.9 cm along y by a finger on its top 2.2 cm
   // behind the centre: mu * h = 7 cm against 4.45 cm to the leading edge, so only a hard press
   // behind the centre keeps it from tipping (the force QP asks for ~68 N; the hand caps 40 N).
-  WorldSpec spec = standard_world_spec();
-  spec.object.primitive = Primitive::cuboid(0.039, 0.089, 0.14);
-  spec.object.mass = 0.41;
-  spec.object.friction = 0.5;
-  spec.object_pose.translation() << 0.0, 0.05, 0.07;
+  const WorldSpec spec = box_world_spec({0.039, 0.089, 0.14}, 0.41, {0.0, 0.05, 0.07});
   World world(spec);
   HfvcParameter p;
   p.contact_point << -0.0097, -0.0222, 0.07;
