@@ -83,6 +83,13 @@ PoseError symmetric_pose_error(const Primitive& primitive, const Pose& estimate,
   return e;
 }
 
+Pose nearest_equivalent_pose(const Primitive& primitive, const Pose& reference,
+                             const Pose& target) {
+  Pose out = target;
+  out.linear() = target.linear() * symmetric_pose_error(primitive, reference, target).best_symmetry;
+  return out;
+}
+
 double symmetric_add_distance(const Primitive& primitive, const Pose& estimate, const Pose& truth) {
   const PoseError e = symmetric_pose_error(primitive, estimate, truth);
   Pose t = truth;

@@ -38,6 +38,11 @@ double symmetric_rotation_error(const Symmetries& sym, const Eigen::Matrix3d& es
 
 PoseError symmetric_pose_error(const Primitive& primitive, const Pose& estimate, const Pose& truth);
 
+// The pose equivalent to `target` under the primitive's symmetries whose orientation is nearest
+// to `reference`'s (same position): a goal expressed so that a planner comparing frames, not
+// shapes, sees the rotation that is really left (none for a box flipped end over end).
+Pose nearest_equivalent_pose(const Primitive& primitive, const Pose& reference, const Pose& target);
+
 // ADD-S style: add_distance between estimate and the best equivalent truth over the discrete
 // symmetries (for a cylinder, after aligning the axes), in metres.
 double symmetric_add_distance(const Primitive& primitive, const Pose& estimate, const Pose& truth);

@@ -8,6 +8,7 @@
 
 #include "engine/cli/command.h"
 #include "engine/cli/output.h"
+#include "engine/planner/goal_frame.h"
 #include "engine/planner/perceive_state.h"
 #include "engine/skills/parameter_file.h"
 #include "engine/skills/parameter_render.h"
@@ -16,6 +17,7 @@
 #include "engine/task_world.h"
 #include "geometry/input_error.h"
 #include "geometry/perception_eval.h"
+#include "geometry/symmetry.h"
 
 namespace shelfplan::cli {
 namespace {
@@ -30,6 +32,9 @@ class ParamsCommand : public Command {
                          "Directory for hfvc_contacts.png, hfvc_subgoals.png, pick_place.png");
     app.add_option("--noise", noise_, "Depth noise sigma in metres (default: the task's)")
         ->check(CLI::NonNegativeNumber);
+    app.add_flag("--goal", goal_,
+                 "Add the task's goal as a pick-and-place placement, as the planner does, and "
+                 "report what became of it");
     app.add_option("--repeat", repeat_, "Generate this many times and report the median time")
         ->check(CLI::Range(1, 1000));
   }
@@ -62,6 +67,10 @@ class ParamsCommand : public Command {
     options.skills = skill_ == "hfvc"         ? SkillSelection::kHfvc
                      : skill_ == "pick-place" ? SkillSelection::kPickPlace
                                               : SkillSelection::kAll;
+    if (goal_)  // as the planner's successor function sees it (skill_action_generator.cpp)
+      options.pick_place.extra_placements = {nearest_equivalent_pose(
+          perceived.primitive, perceived.pose,
+          goal_in_perceived_frame(task.object.primitive, task.goal, perceived.primitive))};
     progress.line(std::string("generating ") + to_string(options.skills) + " parameters");
     ParameterSet set;
     std::vector<double> wall, cpu;
@@ -73,6 +82,7 @@ class ParamsCommand : public Command {
     std::sort(wall.begin(), wall.end());
     std::sort(cpu.begin(), cpu.end());
     print(set, wall[wall.size() / 2], cpu[cpu.size() / 2]);
+    if (goal_ && options.skills != SkillSelection::kHfvc) print_goal_placement(set);
     if (!png_.empty()) {
       ensure_output_directory(png_, "--png");
       const ParameterImages images = write_parameter_images(ctx, set, png_);
@@ -111,9 +121,29 @@ class ParamsCommand : public Command {
         1e3 * set.pick_place_time_s, set.ik_calls);
   }
 
+  // The goal is the generator's extra placement "extra0": kept with its grasps, or the reason
+  // it was dropped.
+  static void print_goal_placement(const ParameterSet& set) {
+    int grasps = 0;
+    for (const SkillParameter& p : set.parameters)
+      if (p.kind == SkillKind::kPickPlace && p.label.find(" extra0 ") != std::string::npos)
+        ++grasps;
+    if (grasps > 0) {
+      std::printf("goal        placement kept with %d grasp(s)\n", grasps);
+      return;
+    }
+    for (const RejectedPose& r : set.rejected_poses)
+      if (r.kind == SkillKind::kPickPlace && r.label == "extra0") {
+        std::printf("goal        placement dropped: %s\n", to_string(r.reason));
+        return;
+      }
+    std::printf("goal        placement not generated (no grasp is feasible at the pick)\n");
+  }
+
   std::string path_, skill_ = "all", png_;
   double noise_ = -1;
   int repeat_ = 1;
+  bool goal_ = false;
 };
 
 }  // namespace

@@ -45,8 +45,12 @@ class SkillActionGenerator : public ActionGenerator {
   explicit SkillActionGenerator(const TaskProblem& task)
       : shelf_(task.shelf), robot_base_(robot_base_pose(task.robot)), mass_(task.object.mass) {}
 
-  std::vector<Action> generate(const PlanningState& state, const Pose& goal,
+  std::vector<Action> generate(const PlanningState& state, const Pose& goal_as_given,
                                const SkillMask& skills) const override {
+    // The goal test compares shapes; the steps below compare frames (stable pose, rotation
+    // left, the grasp's approach at the placement), so they get the goal's equivalent nearest
+    // to the state: a box whose goal is written upside down needs no topple.
+    const Pose goal = nearest_equivalent_pose(state.primitive, state.pose, goal_as_given);
     SkillContext ctx;
     ctx.primitive = state.primitive;
     ctx.object_pose = state.pose;

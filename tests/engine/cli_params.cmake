@@ -16,6 +16,13 @@ foreach(word "by type" "filtered" "ms per call")
     message(FATAL_ERROR "params output lacks '${word}'\n${out}")
   endif()
 endforeach()
+# --goal: the task's goal as the planner's extra placement, and what became of it (this task's
+# goal is in the middle of an open shelf: a grasp reaches it).
+execute_process(COMMAND ${EXE} params ${task} --skill pick-place --goal --quiet
+                RESULT_VARIABLE rc OUTPUT_VARIABLE gout ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT gout MATCHES "goal +placement kept with [0-9]+ grasp")
+  message(FATAL_ERROR "params --goal exited ${rc}\n${gout}\n${err}")
+endif()
 file(READ ${json} doc)
 string(JSON n LENGTH "${doc}" parameters)
 set(k_hfvc -1)

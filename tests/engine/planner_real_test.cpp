@@ -59,6 +59,73 @@ TEST(PlannerWithSkills, FindsTheObviousOneStepPlan) {
   EXPECT_LT(truth.error(r.steps[0].predicted).position, 0.015);
 }
 
+// Goal-directed actions the successor function offers at the task's perceived start, for its
+// goal as perceived or written with the perceived box upside down (a 180 deg flip about its x
+// axis: the same shape at the same place): the goal as an HFVC subgoal and as a placement.
+// Which of the two the perception's axis labels give is arbitrary, so both must work.
+struct GoalDirected {
+  int hfvc = 0, placements = 0;
+  Pose goal;
+};
+GoalDirected goal_directed(const TaskProblem& task, const PerceivedState& seen, bool flip) {
+  GoalDirected out;
+  out.goal = goal_in_perceived_frame(task.object.primitive, task.goal, seen.state.primitive);
+  if (flip) out.goal.linear() = out.goal.linear() * Eigen::Vector3d(1, -1, -1).asDiagonal();
+  for (const Action& a : make_skill_action_generator(task)->generate(seen.state, out.goal, {})) {
+    if (a.label.rfind("hfvc goal", 0) == 0) ++out.hfvc;
+    if (a.label.find(" extra0 ") != std::string::npos) ++out.placements;
+  }
+  return out;
+}
+
+TEST(PlannerWithSkills, AGoalWrittenUpsideDownIsTheSameGoal) {
+  const TaskProblem task = cracker_box_task("{position: [0.0, 0.0], stable_pose: z-}",
+                                            "{position: [0.0, -0.06], stable_pose: z-}");
+  const PerceivedState seen = perceive_state(task, task.start, 1);
+  ASSERT_TRUE(seen.ok) << seen.message;
+  const std::unique_ptr<ActionGenerator> generator = make_skill_action_generator(task);
+  std::string error;
+  std::unique_ptr<Scorer> scorer = make_scorer("always", {}, &error);
+  std::unique_ptr<TransitionModel> transition = make_transition_model("subgoal", {}, &error);
+  for (const bool flip : {false, true}) {
+    const GoalDirected g = goal_directed(task, seen, flip);
+    EXPECT_GT(g.hfvc, 0) << "flip " << flip;
+    PlanningProblem problem{seen.state,
+                            GoalTest{seen.state.primitive, g.goal},
+                            generator.get(),
+                            scorer.get(),
+                            transition.get(),
+                            {},
+                            {}};
+    const PlanResult r = make_planner("rta-star")->plan(problem, {});
+    ASSERT_EQ(r.status, PlanStatus::kFound) << "flip " << flip << ": " << r.message;
+    EXPECT_EQ(r.steps.size(), 1u);
+    const GoalTest truth{task.object.primitive, task.goal};
+    EXPECT_LT(truth.error(r.steps[0].predicted).position, 0.015);
+  }
+}
+
+// A thin standing pudding box on a shelf with a back wall only, to be turned 30 deg: its
+// grasps come from the front and above, and stay above when the goal is read the right way up.
+TEST(PlannerWithSkills, AGoalWrittenUpsideDownIsStillAPlacement) {
+  const TaskProblem task = parse_task_problem(R"(name: pudding-turn
+shelf:
+  type: back
+object:
+  catalogue: pudding_box
+  scale: [0.65, 0.93, 1.1]
+start: {position: [0.04, 0.02], yaw_deg: 90, stable_pose: y+}
+goal: {position: [-0.06, -0.03], yaw_deg: 120, stable_pose: y+}
+solver: shelfplan-gi
+seed: 92
+)",
+                                              "pudding_turn.yaml");
+  const PerceivedState seen = perceive_state(task, task.start, 1);
+  ASSERT_TRUE(seen.ok) << seen.message;
+  for (const bool flip : {false, true})
+    EXPECT_GT(goal_directed(task, seen, flip).placements, 0) << "flip " << flip;
+}
+
 TEST(PlannerWithSkills, PickPlaceOnlyGeneratesNoHfvcAndTheSamePickPlace) {
   // only-pick-place: the generator is asked for pick-and-place only and spends nothing on
   // HFVC; its pick-and-place actions are those of the full call, in the same order.

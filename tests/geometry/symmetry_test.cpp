@@ -93,6 +93,25 @@ TEST(SymmetricError, CylinderIgnoresSpinAndFlip) {
   }
 }
 
+TEST(NearestEquivalentPose, UndoesAFlipAndKeepsWhatIsLeft) {
+  const Primitive box = Primitive::cuboid(0.06, 0.158, 0.21);
+  std::mt19937_64 rng(7);
+  for (int k = 0; k < 20; ++k) {
+    const Pose reference = make_pose({0.1, 0.0, 0.05}, random_rotation(rng));
+    // The target: the reference turned 20 deg about its own z, then written with each of the
+    // box's flips; the nearest equivalent is always the 20 deg turn itself.
+    const Eigen::Matrix3d turned = reference.linear() * rot({0, 0, 1}, 20 * M_PI / 180);
+    for (const auto& S : symmetries(box).discrete) {
+      const Pose target = make_pose({0.3, 0.1, 0.05}, turned * S);
+      const Pose near = nearest_equivalent_pose(box, reference, target);
+      EXPECT_TRUE(near.translation().isApprox(target.translation()));
+      EXPECT_NEAR(rotation_angle(near.linear().transpose() * turned), 0, 1e-6);
+      // Still the same shape at the same place as the target.
+      EXPECT_LT(symmetric_add_distance(box, near, target), 1e-9);
+    }
+  }
+}
+
 TEST(MatchedSizeError, PermutedAxesCompareTheRightEdges) {
   const Primitive truth = Primitive::cuboid(0.03, 0.08, 0.12);
   const Pose tp = make_pose({0, 0, 0}, rot({0, 0, 1}, 0.3));
