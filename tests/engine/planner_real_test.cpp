@@ -31,16 +31,13 @@ seed: 3
                             "cracker_box.yaml");
 }
 
-TEST(PlannerWithSkills, FindsTheObviousOneStepPlan) {
-  const TaskProblem task = cracker_box_task("{position: [0.0, 0.0], stable_pose: z-}",
-                                            "{position: [0.0, -0.06], stable_pose: z-}");
-  const PerceivedState seen = perceive_state(task, task.start, 1);
-  ASSERT_TRUE(seen.ok) << seen.message;
+// One planning call of the no-pc planner (p = 1, subgoal transitions) from the perceived
+// state to `goal` (perceived frame) with the task's real successor function.
+PlanResult plan_no_pc(const TaskProblem& task, const PerceivedState& seen, const Pose& goal) {
   const std::unique_ptr<ActionGenerator> generator = make_skill_action_generator(task);
   std::string error;
   std::unique_ptr<Scorer> scorer = make_scorer("always", {}, &error);
   std::unique_ptr<TransitionModel> transition = make_transition_model("subgoal", {}, &error);
-  const Pose goal = goal_in_perceived_frame(task.object.primitive, task.goal, seen.state.primitive);
   PlanningProblem problem{seen.state,
                           GoalTest{seen.state.primitive, goal},
                           generator.get(),
@@ -48,14 +45,23 @@ TEST(PlannerWithSkills, FindsTheObviousOneStepPlan) {
                           transition.get(),
                           {},
                           {}};
-  const PlanResult r = make_planner("rta-star")->plan(problem, {});
+  return make_planner("rta-star")->plan(problem, {});
+}
+
+TEST(PlannerWithSkills, FindsTheObviousOneStepPlan) {
+  const TaskProblem task = cracker_box_task("{position: [0.0, 0.0], stable_pose: z-}",
+                                            "{position: [0.0, -0.06], stable_pose: z-}");
+  const PerceivedState seen = perceive_state(task, task.start, 1);
+  ASSERT_TRUE(seen.ok) << seen.message;
+  const Pose goal = goal_in_perceived_frame(task.object.primitive, task.goal, seen.state.primitive);
+  const PlanResult r = plan_no_pc(task, seen, goal);
   ASSERT_EQ(r.status, PlanStatus::kFound) << r.message;
   ASSERT_EQ(r.steps.size(), 1u);
   EXPECT_EQ(r.expansions, 1);
   EXPECT_GT(r.generated, r.kept);  // pruning: many parameters per subgoal
   // The step lands on the goal in the ground-truth frame too.
   const GoalTest truth{task.object.primitive, task.goal};
-  EXPECT_TRUE(problem.goal.reached(r.steps[0].predicted));
+  EXPECT_TRUE((GoalTest{seen.state.primitive, goal}.reached(r.steps[0].predicted)));
   EXPECT_LT(truth.error(r.steps[0].predicted).position, 0.015);
 }
 
@@ -83,21 +89,10 @@ TEST(PlannerWithSkills, AGoalWrittenUpsideDownIsTheSameGoal) {
                                             "{position: [0.0, -0.06], stable_pose: z-}");
   const PerceivedState seen = perceive_state(task, task.start, 1);
   ASSERT_TRUE(seen.ok) << seen.message;
-  const std::unique_ptr<ActionGenerator> generator = make_skill_action_generator(task);
-  std::string error;
-  std::unique_ptr<Scorer> scorer = make_scorer("always", {}, &error);
-  std::unique_ptr<TransitionModel> transition = make_transition_model("subgoal", {}, &error);
   for (const bool flip : {false, true}) {
     const GoalDirected g = goal_directed(task, seen, flip);
     EXPECT_GT(g.hfvc, 0) << "flip " << flip;
-    PlanningProblem problem{seen.state,
-                            GoalTest{seen.state.primitive, g.goal},
-                            generator.get(),
-                            scorer.get(),
-                            transition.get(),
-                            {},
-                            {}};
-    const PlanResult r = make_planner("rta-star")->plan(problem, {});
+    const PlanResult r = plan_no_pc(task, seen, g.goal);
     ASSERT_EQ(r.status, PlanStatus::kFound) << "flip " << flip << ": " << r.message;
     EXPECT_EQ(r.steps.size(), 1u);
     const GoalTest truth{task.object.primitive, task.goal};
