@@ -100,7 +100,9 @@ struct SkillOptions {
   // The start synthesis (the generator's check, and the skill's before it moves) refuses a
   // command whose press exceeds max_hand_force: the cap would then hold the whole motion below
   // what the synthesis needs (a slender box dragged from its top needs ~68 N not to tip).
-  bool refuse_start_press_above_cap = false;
+  // On since 2026-12-24 (gen-data behaviour 11): over two task suites, 140 tasks, ours solved
+  // 56 -> 62 and no-pc 59 -> 64 with it (docs/planning.md).
+  bool refuse_start_press_above_cap = true;
   // A pivot (a turn of more than pivot_turn in the same stable pose) is synthesised with the
   // object's angular acceleration bounded per axis (ForceQpOptions::max_angular_acceleration):
   // unbounded, the quasi-dynamic force QP "balances" the tipping moment of the finger's drag by

@@ -54,7 +54,9 @@ std::string generator_json(const GenDataOptions& options);
 // 9: the shortened entry of 8 for pick-and-place grasps only (HFVC pre-contacts as in 7).
 // 10: a pick-and-place grasp counts for a placement only if the skill plans its transfer,
 // lowering and retreat there too (ReachOptions::exact_place_motion).
-inline constexpr int kGenDataBehaviour = 10;
+// 11: HFVC start commands whose press exceeds the hand's 40 N cap are refused, in the
+// generator's start check and the skill (SkillOptions::refuse_start_press_above_cap).
+inline constexpr int kGenDataBehaviour = 11;
 
 struct ShardRange {
   uint32_t index = 0, count = 1;

@@ -265,6 +265,8 @@ TEST(HfvcSkill, AStartPressAboveTheCapCanBeRefused) {
   p.subgoal = spec.object_pose;
   p.subgoal.translation().y() += 0.089;
   SkillOptions o;
+  EXPECT_TRUE(o.refuse_start_press_above_cap);  // the default since 2026-12-24
+  o.refuse_start_press_above_cap = false;
   const HfvcCommand loose = hfvc_start_synthesis(hfvc_skill_scene(world), p, o, spec.object_pose);
   ASSERT_TRUE(loose.ok()) << loose.message;
   EXPECT_GT(loose.eta_f.norm(), o.max_hand_force);
