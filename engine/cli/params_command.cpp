@@ -137,7 +137,8 @@ class ParamsCommand : public Command {
         std::printf("goal        placement dropped: %s\n", to_string(r.reason));
         return;
       }
-    std::printf("goal        placement not generated (no grasp is feasible at the pick)\n");
+    std::printf(
+        "goal        placement not considered (no pick-and-place generation: see status)\n");
   }
 
   std::string path_, skill_ = "all", png_;

@@ -31,12 +31,11 @@ struct GoalStepLimits {
   double min_turn = 10.0 * M_PI / 180;       // rad (the goal tolerance)
 };
 
-// The yaw (about world z) that turns `from` onto the nearest orientation equivalent to `goal`
-// under the primitive's symmetries; 0 for an upright cylinder.
+// The yaw (about world z) that turns `from` onto `goal`, already the equivalent nearest to it
+// (generate() below); 0 for an upright cylinder.
 double yaw_towards(const Primitive& primitive, const Pose& from, const Pose& goal) {
   if (is_upright_cylinder(primitive, from)) return 0;
-  const PoseError e = symmetric_pose_error(primitive, from, goal);
-  const Eigen::Matrix3d R = goal.linear() * e.best_symmetry * from.linear().transpose();
+  const Eigen::Matrix3d R = goal.linear() * from.linear().transpose();
   return std::atan2(R(1, 0), R(0, 0));
 }
 
