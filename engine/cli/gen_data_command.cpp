@@ -84,6 +84,13 @@ class GenDataCommand : public Command {
     app.add_option("--pick-place-fraction", o_.pick_place_fraction,
                    "Share of a scene's executions from pick-and-place parameters")
         ->check(CLI::Range(0.0, 1.0));
+    app.add_option("--goal-steps", o_.goal_steps,
+                   "HFVC subgoals per scene like the planner's goal-directed ones (random "
+                   "translation up to 1.5x the object's extent, turn up to 35 deg), on top of "
+                   "the grid (default 0)")
+        ->check(CLI::Range(0u, 64u));
+    app.add_flag("--goal-steps-only", o_.goal_steps_only,
+                 "Execute only the HFVC parameters of those steps (needs --goal-steps)");
     app.add_option("--noise", o_.depth_noise, "Depth noise sigma of the cameras (m)")
         ->check(CLI::Range(0.0, 0.05));
     app.add_option("--object-points", o_.object_points, "Object points stored per scene")
@@ -156,6 +163,8 @@ class GenDataCommand : public Command {
 
  private:
   void parse_shards(uint32_t* first, uint32_t* last) {
+    if (o_.goal_steps_only && o_.goal_steps == 0)
+      throw InputError("", 0, 0, "--goal-steps-only", "needs --goal-steps N with N >= 1");
     if (!shard_.empty()) {
       std::smatch m;
       if (!std::regex_match(shard_, m, std::regex(R"((\d+)/(\d+))")))
@@ -276,6 +285,9 @@ class GenDataCommand : public Command {
                     {"--noise", buf, "--object-points", std::to_string(o_.object_points),
                      "--environment-points", std::to_string(o_.environment_points)});
       if (!o_.hfvc_solver.empty()) j.argv.insert(j.argv.end(), {"--solver", o_.hfvc_solver});
+      if (o_.goal_steps > 0)
+        j.argv.insert(j.argv.end(), {"--goal-steps", std::to_string(o_.goal_steps)});
+      if (o_.goal_steps_only) j.argv.push_back("--goal-steps-only");
       auto join = [](const std::vector<std::string>& v) {
         std::string s;
         for (const auto& x : v) s += (s.empty() ? "" : ",") + x;

@@ -31,6 +31,16 @@ struct GenDataOptions {
   // (shelf and clutter), so a scene costs ~50 kB instead of the ~2 MB of the fused views.
   uint32_t object_points = 1024, environment_points = 3072;
   std::string hfvc_solver;  // "" = SkillOptions' default
+  // HFVC subgoals like the planner's goal-directed ones (engine/planner/
+  // skill_action_generator.cpp) added to each scene's grid: same stable pose, a horizontal
+  // translation of 0.1-1.5 x the object's largest extent in a random direction, turned about
+  // world z by up to 35 deg. The grid's steps are object-sized and turn by exactly 0 or 30 deg,
+  // so without them the model never sees the short, arbitrary moves the planner asks it about
+  // most (a goal one step away). 0 = none: the data of behaviour 11 exactly.
+  uint32_t goal_steps = 0;
+  // Draw the executions from those steps' HFVC parameters only (a held-out set that measures
+  // the model on the planner's own questions).
+  bool goal_steps_only = false;
   SceneSamplerOptions sampler;
 };
 

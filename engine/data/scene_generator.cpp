@@ -1,7 +1,9 @@
 // generate_scene: sample, render, perceive, generate parameters, execute a sample of them.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <numeric>
+#include <random>
 
 #include "engine/data/gen_data.h"
 #include "engine/skills/skill_parameter.h"
@@ -90,6 +92,30 @@ ExecutionRecord execution_record(const SkillParameter& p, const Outcome& out, co
   return e;
 }
 
+// GenDataOptions::goal_steps random same-stable-pose subgoals from the perceived pose.
+std::vector<Pose> goal_steps(const SkillContext& ctx, uint32_t n, std::mt19937_64& rng) {
+  Eigen::Vector3d lo, hi;
+  world_bounds(ctx.primitive, ctx.object_pose, &lo, &hi);
+  const double extent = (hi - lo).head<2>().maxCoeff();
+  std::uniform_real_distribution<double> direction(-M_PI, M_PI), length(0.1, 1.5),
+      yaw(-35.0 * M_PI / 180, 35.0 * M_PI / 180);
+  std::vector<Pose> out;
+  for (uint32_t k = 0; k < n; ++k) {
+    const double a = direction(rng), l = length(rng) * extent;
+    Pose step = ctx.object_pose;
+    step.translation() += Eigen::Vector3d(l * std::cos(a), l * std::sin(a), 0);
+    step.linear() = Eigen::AngleAxisd(yaw(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                    ctx.object_pose.linear();
+    out.push_back(step);
+  }
+  return out;
+}
+
+// The generator labels extra subgoals "extra0", "extra1", ... (hfvc_parameters.cpp).
+bool is_goal_step(const SkillParameter& p) {
+  return p.kind == SkillKind::kHfvc && p.label.find(" extra") != std::string::npos;
+}
+
 }  // namespace
 
 void generate_scene(const GenDataOptions& o, uint64_t scene_index, uint32_t row, SceneRecord* s,
@@ -150,13 +176,22 @@ void generate_scene(const GenDataOptions& o, uint64_t scene_index, uint32_t row,
   context.robot_base = spec.robot_base;
   context.object_mass = scene.object.mass;
   t0 = now_s();
-  const ParameterSet set = generate_parameters(context);
+  ParameterOptions options;
+  // Its own generator: with goal_steps = 0 every other draw is as before.
+  std::mt19937_64 srng(execution_seed ^ 0x9e3779b97f4a7c15ull);
+  options.hfvc.extra_subgoals = goal_steps(context, o.goal_steps, srng);
+  const ParameterSet set = generate_parameters(context, options);
   t.parameters_s = now_s() - t0;
   std::vector<size_t> hfvc, pick;
   for (size_t i = 0; i < set.parameters.size(); ++i)
     (set.parameters[i].kind == SkillKind::kHfvc ? hfvc : pick).push_back(i);
   s->hfvc_parameters = static_cast<uint32_t>(hfvc.size());
   s->pick_place_parameters = static_cast<uint32_t>(pick.size());
+  const size_t hfvc_count = hfvc.size();  // HFVC parameters come first in `set`
+  if (o.goal_steps_only) {
+    pick.clear();
+    std::erase_if(hfvc, [&](size_t i) { return !is_goal_step(set.parameters[i]); });
+  }
 
   // The sample: pick-and-place's share first, HFVC fills the rest (and vice versa).
   std::mt19937_64 erng(execution_seed);
@@ -188,7 +223,7 @@ void generate_scene(const GenDataOptions& o, uint64_t scene_index, uint32_t row,
                             ? execute_hfvc(world, run.hfvc, skill)
                             : execute_pick_place(world, run.pick_place, skill, pp);
     const int index = static_cast<int>(
-        p.kind == SkillKind::kHfvc ? k : k - hfvc.size());  // within its skill's list
+        p.kind == SkillKind::kHfvc ? k : k - hfvc_count);  // within its skill's list
     executions->push_back(execution_record(p, out, offset, row, index));
     if (executed) executed();
   }

@@ -20,6 +20,8 @@ std::string generator_json(const GenDataOptions& o) {
                             {"object_points", o.object_points},
                             {"environment_points", o.environment_points},
                             {"hfvc_solver", o.hfvc_solver},
+                            {"goal_steps", o.goal_steps},
+                            {"goal_steps_only", o.goal_steps_only},
                             {"sampler",
                              {{"shelf_types", s.shelf_types},
                               {"objects", s.objects},
