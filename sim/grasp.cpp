@@ -95,7 +95,22 @@ bool make_grasp(const Primitive& prim, const Eigen::Vector3d& approach_in,
         tip = o.cylinder_side_overshoot;
         depth = prim.radius() + tip;
       } else {
-        return fail("tilted approaches of a cylinder are not supported");
+        // Tilted between the two, in the plane through the axis normal to the closing axis:
+        // the pads still touch the side on the lines at the ends of the diameter along the
+        // closing axis, and the cylinder's section in that plane is a 2R x h rectangle, so the
+        // depth is measured as for a box. The tips reach at least the centre, so that the pads
+        // cover the contact lines there.
+        if (std::abs(offset) > 1e-12) return fail("offsets are not antipodal for tilted grasps");
+        auto exit = [&](const Eigen::Vector3d& dir) {
+          const double radial = dir.head<2>().norm(), axial = std::abs(dir.z());
+          return std::min(radial > 1e-12 ? prim.radius() / radial : INFINITY,
+                          axial > 1e-12 ? 0.5 * prim.height() / axial : INFINITY);
+        };
+        const double enter = exit(-a), leave = exit(a);
+        tip = std::min(std::max(-enter + depth, o.tilted_tip_past_centre), leave - o.tip_clearance);
+        if (tip < 0) return fail("cylinder too small for a tilted grasp's fingertips");
+        depth = enter + tip;
+        free_half = 0;
       }
     }
   }
@@ -177,6 +192,15 @@ std::vector<Grasp> antipodal_grasps(const Primitive& prim, const GraspOptions& o
       const Eigen::Vector3d a(std::cos(p), std::sin(p), 0);
       add(a, z.cross(a));
     }
+    // Tilted from either end of the axis towards either side of the closing axis.
+    for (double tilt : o.cylinder_tilts)
+      for (double s : {-1.0, 1.0})
+        for (int k = 0; k < o.cylinder_axial_angles; ++k) {
+          const double t = M_PI * k / o.cylinder_axial_angles;
+          const Eigen::Vector3d c(std::cos(t), std::sin(t), 0), r = c.cross(z);
+          for (double side : {-1.0, 1.0})
+            add(std::cos(tilt) * s * z + std::sin(tilt) * side * r, c);
+        }
   }
   if (prim.height() <= o.max_width && prim.height() >= o.min_width) {
     for (int k = 0; k < o.cylinder_side_angles; ++k) {

@@ -44,6 +44,13 @@ struct GraspOptions {
   double cuboid_approach_step = M_PI / 6;
   int cylinder_axial_angles = 8;  // closing directions in [0, pi) for grasps along the axis
   int cylinder_side_angles = 8;   // approach directions around the axis for side grasps
+  // Cylinder grasps across the diameter with the approach tilted from the axis by these angles
+  // (rad), towards either side, for each axial closing direction. A can standing against a
+  // wall has no straight-down grasp: the wrist (link 7, 9 cm across) meets the wall above it;
+  // tilted away from the wall it does not. Empty: axial and side grasps only (before
+  // 2026-12-24).
+  std::vector<double> cylinder_tilts{M_PI / 6};
+  double tilted_tip_past_centre = 0.005;  // m: tilted grasps' fingertips at least this past it
   // Offsets of the grasp centre along the free axis, as fractions of the free half-length that
   // the pads can use (0 = centred).
   std::vector<double> lateral_offsets{0.0};

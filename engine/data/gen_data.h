@@ -66,7 +66,9 @@ std::string generator_json(const GenDataOptions& options);
 // lowering and retreat there too (ReachOptions::exact_place_motion).
 // 11: HFVC start commands whose press exceeds the hand's 40 N cap are refused, in the
 // generator's start check and the skill (SkillOptions::refuse_start_press_above_cap).
-inline constexpr int kGenDataBehaviour = 11;
+// 12: cylinders also have grasps across the diameter tilted 30 deg from the axis
+// (GraspOptions::cylinder_tilts), which changes the pick-and-place parameters of cylinders.
+inline constexpr int kGenDataBehaviour = 12;
 
 struct ShardRange {
   uint32_t index = 0, count = 1;

@@ -22,7 +22,8 @@ bool same_grasp_options(const GraspOptions& a, const GraspOptions& b) {
          a.cylinder_side_overshoot == b.cylinder_side_overshoot &&
          a.cuboid_approach_step == b.cuboid_approach_step &&
          a.cylinder_axial_angles == b.cylinder_axial_angles &&
-         a.cylinder_side_angles == b.cylinder_side_angles &&
+         a.cylinder_side_angles == b.cylinder_side_angles && a.cylinder_tilts == b.cylinder_tilts &&
+         a.tilted_tip_past_centre == b.tilted_tip_past_centre &&
          a.lateral_offsets == b.lateral_offsets && a.pad_width == b.pad_width;
 }
 

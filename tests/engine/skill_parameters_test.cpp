@@ -9,13 +9,16 @@
 
 #include "engine/skills/parameter_file.h"
 #include "engine/skills/subgoals.h"
+#include "engine/task_problem.h"
 #include "engine/task_world.h"
 #include "geometry/collision.h"
 #include "geometry/contact_grid.h"
 #include "geometry/input_error.h"
 #include "geometry/scene.h"
 #include "sim/hfvc_approach.h"
+#include "sim/pick_place_skill.h"
 #include "sim/skill_parameters.h"
+#include "sim/world.h"
 
 namespace shelfplan {
 namespace {
@@ -517,6 +520,49 @@ TEST(SkillParameters, PickMotionFilterKeepsOnlyGraspsTheSkillCanPick) {
       EXPECT_TRUE(fast_labels.count(p.label)) << p.label;
   }
   EXPECT_GT(dropped, 0);
+}
+
+// A can standing against a side wall (suite task_040: 74 mm master chef can, 1 mm from the left
+// wall of an open-topped corner shelf): straight-down grasps put link 7 into the wall above it,
+// side grasps the hand; grasps tilted 30 deg away from the wall (GraspOptions::cylinder_tilts)
+// fit, and the skill picks and places it along the wall with one.
+TEST(SkillParameters, ACanAgainstAWallIsGraspedTiltedAwayFromIt) {
+  Shelf shelf;
+  shelf.type = "corner_left";
+  shelf.walls = walls_of_type("corner_left");
+  const Primitive can = Primitive::cylinder(0.037, 0.089);
+  const double y = shelf.width() / 2 - 0.037 - 0.001;
+  const SkillContext c = context(can, yawed(0.094, y, 0.0445), shelf);
+  ParameterOptions o;
+  o.skills = SkillSelection::kPickPlace;
+  o.pick_place.extra_placements = {yawed(-0.015, y, 0.0445)};  // 11 cm along the wall
+  ParameterOptions untilted = o;
+  untilted.pick_place.grasps.cylinder_tilts = {};
+  EXPECT_EQ(generate_parameters(c, untilted).count(SkillKind::kPickPlace), 0);
+  const ParameterSet set = generate_parameters(c, o);
+  ASSERT_GT(set.grasps_kept, 0);
+  const SkillParameter* along = nullptr;
+  for (const SkillParameter& p : set.parameters) {
+    ASSERT_TRUE(p.pick_place.grasp.has_value());
+    const Eigen::Vector3d a = c.object_pose.linear() * p.pick_place.grasp->approach;
+    EXPECT_NEAR(std::acos(-a.z()), M_PI / 6, 1e-6) << p.label;  // tilted from straight down
+    EXPECT_GT(a.y(), 0.3) << p.label;  // towards the wall: the wrist is away from it
+    if (p.label.find(" extra0 ") != std::string::npos) along = &p;
+  }
+  ASSERT_NE(along, nullptr) << "the placement along the wall has no grasp";
+
+  TaskProblem task;
+  task.shelf = shelf;
+  task.object.name = "cylinder";
+  task.object.primitive = can;
+  task.object.mass = 0.3;
+  task.start = c.object_pose;
+  World world(task_world_spec(task));
+  PickPlaceOptions pp;
+  pp.grasps.max_width = SkillOptions{}.max_grasp_width;
+  const Outcome out = execute_pick_place(world, along->pick_place, SkillOptions{}, pp);
+  EXPECT_TRUE(out.preconditions_satisfied) << out.message;
+  EXPECT_LT(out.add_to_subgoal, 0.01);
 }
 
 // With the skill's planner also checking the rest of the motion per placement (transfer,

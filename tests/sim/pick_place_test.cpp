@@ -67,6 +67,7 @@ TEST(Grasp, CylinderGraspsGoAcrossTheDiameter) {
   GraspOptions o;
   o.cylinder_axial_angles = 4;
   o.cylinder_side_angles = 6;
+  o.cylinder_tilts = {};  // the tilted family: the next test
   const std::vector<Grasp> grasps = antipodal_grasps(can, o);
   // Axial: 2 approaches x 4 closing angles x 2 rolls; side: 6 approaches x 2 rolls. The height
   // (101 mm) does not fit.
@@ -88,6 +89,40 @@ TEST(Grasp, CylinderGraspsGoAcrossTheDiameter) {
       EXPECT_NEAR(p.head<2>().norm(), 0, 1e-12) << g.label;
     }
   }
+}
+
+TEST(Grasp, TiltedCylinderGraspsKeepThePadsOnTheDiameter) {
+  const Primitive can = Primitive::cylinder(0.037, 0.089);  // a master chef can at 0.73 scale
+  GraspOptions o;
+  o.cylinder_axial_angles = 4;
+  o.cylinder_side_angles = 6;
+  o.cylinder_tilts = {M_PI / 6};
+  const std::vector<Grasp> grasps = antipodal_grasps(can, o);
+  // Axial 16 and side 12 as above, plus 2 ends x 4 closing angles x 2 sides x 2 rolls tilted.
+  ASSERT_EQ(grasps.size(), 16u + 12 + 32);
+  int tilted = 0;
+  for (const Grasp& g : grasps) {
+    const double from_axis = std::acos(std::min(1.0, std::abs(g.approach.z())));
+    if (std::abs(from_axis - M_PI / 6) > 1e-9) continue;
+    ++tilted;
+    SCOPED_TRACE(g.label);
+    expect_proper_frame(g);
+    EXPECT_NEAR(g.closing.z(), 0, 1e-12);
+    EXPECT_DOUBLE_EQ(g.width, 0.074);
+    const Eigen::Vector3d p = g.object_T_tcp.translation();
+    // The TCP is on the plane through the axis normal to the closing axis, and the pads'
+    // centre line passes through the centroid, so they cover the contact lines there.
+    EXPECT_NEAR(p.dot(g.closing), 0, 1e-12);
+    EXPECT_NEAR((p - p.dot(g.approach) * g.approach).norm(), 0, 1e-12);
+    EXPECT_GE(p.dot(g.approach), o.tilted_tip_past_centre - 1e-12);
+    // The fingertips stay inside the 2R x h section short of its far side, and the depth
+    // counts from where the centre line enters it.
+    const double radial = g.approach.head<2>().norm(), axial = std::abs(g.approach.z());
+    const double leave = std::min(0.037 / radial, 0.0445 / axial);
+    EXPECT_LE(p.dot(g.approach), leave - o.tip_clearance + 1e-12);
+    EXPECT_NEAR(g.depth - p.dot(g.approach), leave, 1e-12);  // symmetric section: enter = leave
+  }
+  EXPECT_EQ(tilted, 32);
 }
 
 TEST(Grasp, ShortCylinderAlsoGraspsAcrossItsHeight) {
