@@ -48,8 +48,9 @@ struct GraspOptions {
   // (rad), towards either side, for each axial closing direction. A can standing against a
   // wall has no straight-down grasp: the wrist (link 7, 9 cm across) meets the wall above it;
   // tilted away from the wall it does not. Empty: axial and side grasps only (before
-  // 2026-12-24).
-  std::vector<double> cylinder_tilts{M_PI / 6};
+  // 2026-12-24). 45 deg besides 30: two more suite tasks solved by no-pc, none lost
+  // (docs/planning.md).
+  std::vector<double> cylinder_tilts{M_PI / 6, M_PI / 4};
   double tilted_tip_past_centre = 0.005;  // m: tilted grasps' fingertips at least this past it
   // Offsets of the grasp centre along the free axis, as fractions of the free half-length that
   // the pads can use (0 = centred).

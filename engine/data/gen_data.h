@@ -66,7 +66,7 @@ std::string generator_json(const GenDataOptions& options);
 // lowering and retreat there too (ReachOptions::exact_place_motion).
 // 11: HFVC start commands whose press exceeds the hand's 40 N cap are refused, in the
 // generator's start check and the skill (SkillOptions::refuse_start_press_above_cap).
-// 12: cylinders also have grasps across the diameter tilted 30 deg from the axis
+// 12: cylinders also have grasps across the diameter tilted 30 and 45 deg from the axis
 // (GraspOptions::cylinder_tilts), which changes the pick-and-place parameters of cylinders.
 inline constexpr int kGenDataBehaviour = 12;
 

@@ -496,6 +496,9 @@ TEST(SkillParameters, PickMotionFilterKeepsOnlyGraspsTheSkillCanPick) {
     o.skills = SkillSelection::kPickPlace;
     o.reach.exact_pick_motion = false;
     o.reach.exact_place_motion = false;  // the next test's
+    // Uncapped: with the cap, a grasp the exact filter drops makes room at a placement for one
+    // ranked below the cap, which the fast set then lacks (the can's tilted grasps do that).
+    o.pick_place.grasps_per_placement = 1000;
     const ParameterSet fast = generate_parameters(c, o);
     o.reach.exact_pick_motion = true;
     const ParameterSet exact = generate_parameters(c, o);
@@ -524,8 +527,8 @@ TEST(SkillParameters, PickMotionFilterKeepsOnlyGraspsTheSkillCanPick) {
 
 // A can standing against a side wall (suite task_040: 74 mm master chef can, 1 mm from the left
 // wall of an open-topped corner shelf): straight-down grasps put link 7 into the wall above it,
-// side grasps the hand; grasps tilted 30 deg away from the wall (GraspOptions::cylinder_tilts)
-// fit, and the skill picks and places it along the wall with one.
+// side grasps the hand; grasps tilted 30 or 45 deg away from the wall
+// (GraspOptions::cylinder_tilts) fit, and the skill picks and places it along the wall with one.
 TEST(SkillParameters, ACanAgainstAWallIsGraspedTiltedAwayFromIt) {
   Shelf shelf;
   shelf.type = "corner_left";
@@ -545,7 +548,8 @@ TEST(SkillParameters, ACanAgainstAWallIsGraspedTiltedAwayFromIt) {
   for (const SkillParameter& p : set.parameters) {
     ASSERT_TRUE(p.pick_place.grasp.has_value());
     const Eigen::Vector3d a = c.object_pose.linear() * p.pick_place.grasp->approach;
-    EXPECT_NEAR(std::acos(-a.z()), M_PI / 6, 1e-6) << p.label;  // tilted from straight down
+    const double tilt = std::acos(-a.z());  // from straight down: one of cylinder_tilts
+    EXPECT_TRUE(std::abs(tilt - M_PI / 6) < 1e-6 || std::abs(tilt - M_PI / 4) < 1e-6) << p.label;
     EXPECT_GT(a.y(), 0.3) << p.label;  // towards the wall: the wrist is away from it
     if (p.label.find(" extra0 ") != std::string::npos) along = &p;
   }
