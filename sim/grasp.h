@@ -51,11 +51,15 @@ struct GraspOptions {
   // 2026-12-24). 45 deg besides 30: two more suite tasks solved by no-pc, none lost
   // (docs/planning.md).
   std::vector<double> cylinder_tilts{M_PI / 6, M_PI / 4};
-  double tilted_tip_past_centre = 0.005;  // m: tilted grasps' fingertips at least this past it
+  double tilted_tip_past_centre =
+      0.005;  // m: tilted grasps' fingertips at least this past the centre
   // Offsets of the grasp centre along the free axis, as fractions of the free half-length that
   // the pads can use (0 = centred).
   std::vector<double> lateral_offsets{0.0};
   double pad_width = 0.02;  // m, finger pad extent along the TCP x axis (sim/panda.h)
+
+  // Every field: engine/skills caches grasps per primitive and options.
+  friend bool operator==(const GraspOptions&, const GraspOptions&) = default;
 };
 
 // Every antipodal grasp of `primitive` that fits the hand, both rolls (closing axis +/-) of

@@ -36,7 +36,8 @@ struct GenDataOptions {
   // translation of 0.1-1.5 x the object's largest extent in a random direction, turned about
   // world z by up to 35 deg. The grid's steps are object-sized and turn by exactly 0 or 30 deg,
   // so without them the model never sees the short, arbitrary moves the planner asks it about
-  // most (a goal one step away). 0 = none: the data of behaviour 11 exactly.
+  // most (a goal one step away; measured on a held-out set of them, it answers them as well as
+  // the grid's: docs/learning.md). 0 = none: the data are as without the option.
   uint32_t goal_steps = 0;
   // Draw the executions from those steps' HFVC parameters only (a held-out set that measures
   // the model on the planner's own questions).

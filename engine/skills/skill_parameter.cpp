@@ -16,17 +16,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-bool same_grasp_options(const GraspOptions& a, const GraspOptions& b) {
-  return a.max_width == b.max_width && a.min_width == b.min_width && a.depth == b.depth &&
-         a.tip_clearance == b.tip_clearance &&
-         a.cylinder_side_overshoot == b.cylinder_side_overshoot &&
-         a.cuboid_approach_step == b.cuboid_approach_step &&
-         a.cylinder_axial_angles == b.cylinder_axial_angles &&
-         a.cylinder_side_angles == b.cylinder_side_angles && a.cylinder_tilts == b.cylinder_tilts &&
-         a.tilted_tip_past_centre == b.tilted_tip_past_centre &&
-         a.lateral_offsets == b.lateral_offsets && a.pad_width == b.pad_width;
-}
-
 // Why the context cannot be used ("" when it can).
 std::string context_problem(const SkillContext& c) {
   if (!c.primitive.size.allFinite() || c.primitive.size.minCoeff() <= 0)
@@ -151,7 +140,7 @@ const PrimitiveData& primitive_data(const Primitive& primitive, const GraspOptio
   thread_local PrimitiveData cache;
   thread_local bool valid = false;
   if (!valid || cache.primitive.type != primitive.type || cache.primitive.size != primitive.size ||
-      !same_grasp_options(cache.grasp_options, grasps)) {
+      cache.grasp_options != grasps) {
     cache.primitive = primitive;
     cache.grasp_options = grasps;
     cache.grid = contact_grid(primitive);
