@@ -52,6 +52,7 @@ class SolveCommand : public Command {
     options.max_unexecuted = run_.max_unexecuted;
     options.avoid_failed_attempts = !run_.repeat_failures;
     options.remember_cost_to_go = !run_.forget_visited;
+    options.remember_expanded_states = run_.remember_expanded;
     options.seed = common.seed_given ? common.seed : task.seed;
     options.record_logs = !png_.empty();
     // HFVC synthesis backend: --solver, else the task's `solver`.
@@ -91,6 +92,7 @@ class SolveCommand : public Command {
       j["seed"] = options.seed;  // what reproduces the run, with the task file and the build
       j["failure_cost"] = to_string(options.failure_cost);
       j["remember_cost_to_go"] = options.remember_cost_to_go;
+      j["remember_expanded_states"] = options.remember_expanded_states;
       j["min_probability"] = options.min_probability;
       j["stable_pose_penalty"] = options.stable_pose_penalty;
       j["commit_when_depth_limited"] = options.commit_when_depth_limited;

@@ -27,6 +27,8 @@ struct SolveRunOptions {
   bool repeat_failures = false;
   // --forget-visited: no RTA* cost-to-go memory across the loop's planning calls
   bool forget_visited = false;
+  // --remember-expanded: the memory also stores every expanded node's value (LSS-LRTA*)
+  bool remember_expanded = SolveOptions{}.remember_expanded_states;
   FailureCost failure_cost = FailureCost::kReference;                 // --failure-cost
   double min_probability = PlannerOptions{}.min_probability;          // --min-probability
   double stable_pose_penalty = PlannerOptions{}.stable_pose_penalty;  // --stable-pose-penalty
@@ -103,6 +105,9 @@ inline void add_run_limit_options(CLI::App& app, SolveRunOptions* o) {
   app.add_flag("--forget-visited", o->forget_visited,
                "Plan from every state as if it were new: no Real-time A* memory of the "
                "cost-to-go at states the loop has left (remembered by default)");
+  app.add_flag("--remember-expanded", o->remember_expanded,
+               "With the Real-time A* memory, also remember the value of every state a search "
+               "expanded (LSS-LRTA*), not only of the states the loop left");
   add_failure_cost_option(app, o);
 }
 
@@ -131,6 +136,7 @@ inline std::vector<std::string> solve_arguments(const SolveRunOptions& o) {
   args.insert(args.end(), {"--max-unexecuted", std::to_string(o.max_unexecuted)});
   if (o.repeat_failures) args.push_back("--repeat-failures");
   if (o.forget_visited) args.push_back("--forget-visited");
+  if (o.remember_expanded) args.push_back("--remember-expanded");
   if (o.failure_cost != FailureCost::kReference)
     args.insert(args.end(), {"--failure-cost", to_string(o.failure_cost)});
   if (o.min_probability != PlannerOptions{}.min_probability)

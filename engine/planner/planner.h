@@ -108,6 +108,10 @@ struct PlanResult {
   // valued by the smallest f generated below it (the best one's when it is the only one);
   // empty when the root had none. The loop stores it in its CostToGoMemory.
   std::optional<double> start_value;
+  // The value of every expanded node but the start (its predicted pose): its best successor's
+  // d + h, with expanded successors valued the same way (LSS-LRTA*). The loop may store these
+  // too (SolveOptions::remember_expanded_states).
+  std::vector<std::pair<Pose, double>> expanded_values;
   long remembered = 0;  // successors whose heuristic used a remembered cost-to-go
   double time_s = 0;
 };

@@ -167,6 +167,8 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
     result.plan_time_s += plan.time_s;
     if (options.remember_cost_to_go && plan.start_value)
       visited.raise(seen.state.pose, *plan.start_value);
+    if (options.remember_cost_to_go && options.remember_expanded_states)
+      for (const auto& [pose, value] : plan.expanded_values) visited.raise(pose, value);
     PlanRecord pr{round,
                   plan.status,
                   plan.message,

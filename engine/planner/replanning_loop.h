@@ -47,6 +47,11 @@ struct SolveOptions {
   // plans from keeps the search's second-best f, which later searches use when they reach it
   // again; false = plan from every state as if it were new.
   bool remember_cost_to_go = true;
+  // With remember_cost_to_go, also store the value of every node the search expanded
+  // (PlanResult::expanded_values, LSS-LRTA*), not only the start's: real-time A* alone learns
+  // one state per action, so a goal that no generated action reaches sent `ours` touring the
+  // pick-and-place grid's fresh cells near it (docs/planning.md).
+  bool remember_expanded_states = false;
   SkillOptions skill;  // execution (HFVC solver, gains, ...)
 };
 

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <limits>
 #include <map>
 #include <queue>
 #include <random>
@@ -33,6 +34,9 @@ struct Node {
   PlanningState state;
   PlannedStep step;  // the incoming action (unused at the root)
   double g = 0, h = 0;
+  // h's parts, kept so that expanded nodes can be valued from their successors afterwards:
+  // h = p * (to_go + after) + (1 - p) * if_failed.
+  double to_go = 0, after = 0, if_failed = 0;
   double f() const { return g + h; }
 };
 
@@ -52,6 +56,7 @@ class RtaStarPlanner : public Planner {
     nodes_.push_back({-1, 0, -1, problem.start, {}, 0, problem.goal.distance(problem.start.pose)});
     auto finish = [&](PlanStatus status, std::string message, int node) {
       result.start_value = start_value();
+      result.expanded_values = expanded_values();
       result.status = status;
       result.message = std::move(message);
       if (node >= 0) result.steps = path_to(node);
@@ -179,8 +184,10 @@ class RtaStarPlanner : public Planner {
       child.g = nodes_[id].g + d;
       const double fail = options.failure_cost == FailureCost::kStayPut ? parent_to_goal + d
                                                                         : options.failure_penalty;
-      child.h = p[i] * (distance_to_go(problem, poses[i], result) + c * topples(poses[i])) +
-                (1 - p[i]) * (fail + c * parent_topples);
+      child.to_go = distance_to_go(problem, poses[i], result);
+      child.after = c * topples(poses[i]);
+      child.if_failed = fail + c * parent_topples;
+      child.h = p[i] * (child.to_go + child.after) + (1 - p[i]) * child.if_failed;
       if (id == 0) result->best_p = std::max(result->best_p, p[i]);
       children.push_back(static_cast<int>(nodes_.size()));
       nodes_.push_back(std::move(child));
@@ -214,6 +221,29 @@ class RtaStarPlanner : public Planner {
     for (const auto& [first, f] : best) v.push_back(f);
     std::sort(v.begin(), v.end());
     return v.size() > 1 ? v[1] : v[0];
+  }
+
+  // Learning over the local search space (LSS-LRTA*, Koenig & Sun 2009): every expanded node
+  // other than the start is worth its best successor, d + h, with the successor's distance to
+  // go replaced by its own value when it was expanded too. Children always come after their
+  // parent in nodes_, so one backward sweep propagates values from the frontier up.
+  std::vector<std::pair<Pose, double>> expanded_values() const {
+    const double none = std::numeric_limits<double>::infinity();
+    std::vector<double> v(nodes_.size(), none);
+    for (size_t n = nodes_.size() - 1; n >= 1; --n) {
+      const Node& c = nodes_[n];
+      const Node& parent = nodes_[static_cast<size_t>(c.parent)];
+      const double to_go = v[n] < none ? std::max(c.to_go, v[n]) : c.to_go;
+      const double p = c.step.p;
+      const double value =
+          (c.g - parent.g) + p * (to_go + c.after) + (1 - p) * c.if_failed;
+      double& vp = v[static_cast<size_t>(c.parent)];
+      vp = std::min(vp, value);
+    }
+    std::vector<std::pair<Pose, double>> out;
+    for (size_t n = 1; n < nodes_.size(); ++n)
+      if (v[n] < none) out.emplace_back(nodes_[n].state.pose, v[n]);
+    return out;
   }
 
   static bool score(const PlanningProblem& problem, const PlanningState& state,

@@ -380,6 +380,34 @@ TEST(Planner, RememberedCostToGoBelowTheDistanceIsIgnored) {
   EXPECT_EQ(r.remembered, 0);
 }
 
+class EvenOdds : public Scorer {
+ public:
+  std::string name() const override { return "even-odds"; }
+  ScoreResult score(const PlanningState&, const std::vector<Action>& actions) override {
+    return {true, "", std::vector<double>(actions.size(), 0.5)};
+  }
+};
+
+// LSS-LRTA*: two expansions towards a goal 30 cm along +x, every action at p = 0.5. The +x
+// child is expanded second; it is worth its best successor's d + h, the next +x move's
+// 0.05 + 0.5 * 0.20 + 0.5 * 1 = 0.65, well above its distance of 0.25 to the goal. The start is
+// not among the values (its own RTA* rule, start_value, covers it).
+TEST(Planner, ExpandedNodesAreWorthTheirBestSuccessor) {
+  EvenOdds scorer;
+  OneExpansionTowardsX t(scorer);
+  t.options.max_expansions = 2;
+  const PlanResult r = t.plan();
+  ASSERT_EQ(r.status, PlanStatus::kBudgetExhausted) << r.message;
+  ASSERT_EQ(r.expanded_values.size(), 1u);
+  EXPECT_NEAR(r.expanded_values[0].first.translation().x(), 0.05, 1e-9);
+  EXPECT_NEAR(r.expanded_values[0].second, 0.05 + 0.5 * 0.20 + 0.5, 1e-9);
+  // A third expansion below it propagates: the chain's values never fall under their distance.
+  t.options.max_expansions = 10;
+  const PlanResult deeper = t.plan();
+  for (const auto& [pose, value] : deeper.expanded_values)
+    EXPECT_GE(value, t.f.problem.goal.distance(pose) - 1e-12);
+}
+
 // A goal on another face, 20 cm along +x: from the upright start only slides (p = 0.2) and a
 // certain topple onto the goal's face 10 cm to the side; from that face a certain move to the
 // goal. The reference's heuristic prices the slides' failures at 1, less than the topple's
