@@ -96,6 +96,7 @@ class SolveCommand : public Command {
       j["min_probability"] = options.min_probability;
       j["stable_pose_penalty"] = options.stable_pose_penalty;
       j["commit_when_depth_limited"] = options.commit_when_depth_limited;
+      j["keep_unlikely_when_nothing_else"] = options.keep_unlikely_when_nothing_else;
       j["p_calibration"] = {options.calibration.scale, options.calibration.offset};
       j["failure_penalty"] = options.failure_penalty;
       write_json_file(common.json_path, j);

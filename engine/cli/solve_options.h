@@ -36,6 +36,8 @@ struct SolveRunOptions {
   double failure_penalty = PlannerOptions{}.failure_penalty;          // --failure-penalty
   bool commit_when_depth_limited =
       PlannerOptions{}.commit_when_depth_limited;  // --commit-depth-limited
+  bool keep_unlikely_when_nothing_else =
+      PlannerOptions{}.keep_unlikely_when_nothing_else;  // --stop-below-floor sets false
 };
 
 inline void add_model_options(CLI::App& app, SolveRunOptions* o) {
@@ -72,6 +74,10 @@ inline void add_failure_cost_option(CLI::App& app, SolveRunOptions* o) {
                  "With --failure-cost reference: the heuristic's charge X in (1-p)*X for an action "
                  "that fails (default 1, the reference's)")
       ->check(CLI::Range(0.0, 100.0));
+  app.add_flag_callback(
+      "--stop-below-floor", [o] { o->keep_unlikely_when_nothing_else = false; },
+      "When every action at the start is below --min-probability, stop (no_plan); by "
+      "default the planner then plans with those actions");
   app.add_flag("--commit-depth-limited", o->commit_when_depth_limited,
                "When every node within the depth limit is expanded without reaching the goal, "
                "execute the first action towards the best node instead of stopping (no_plan)");
@@ -123,6 +129,7 @@ inline void apply_model_and_heuristic(const SolveRunOptions& o, SolveOptions* s)
   s->calibration = o.calibration;
   s->failure_penalty = o.failure_penalty;
   s->commit_when_depth_limited = o.commit_when_depth_limited;
+  s->keep_unlikely_when_nothing_else = o.keep_unlikely_when_nothing_else;
 }
 
 // The same options as `shelfplan solve` arguments (eval's workers).
@@ -146,6 +153,7 @@ inline std::vector<std::string> solve_arguments(const SolveRunOptions& o) {
   if (o.failure_penalty != PlannerOptions{}.failure_penalty)
     args.insert(args.end(), {"--failure-penalty", std::to_string(o.failure_penalty)});
   if (o.commit_when_depth_limited) args.push_back("--commit-depth-limited");
+  if (!o.keep_unlikely_when_nothing_else) args.push_back("--stop-below-floor");
   if (!o.calibration.identity())
     args.insert(args.end(), {"--p-calibration", std::to_string(o.calibration.scale) + "," +
                                                     std::to_string(o.calibration.offset)});

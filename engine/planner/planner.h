@@ -53,6 +53,12 @@ struct PlannerOptions {
   // (docs/planning.md, 2026-12-22); the shipped model's held-out positives below p = 0.2 are
   // 1-13 %. 0 keeps every action (the reference).
   double min_probability = 0.05;
+  // At the start node only: when the floor would leave no successor at all (the loop would
+  // stop there, not solved), keep the start's actions below it instead, and when nothing beyond
+  // them reaches the goal commit to the best anyway. It changes only runs that would have ended
+  // there: on the 140 suite tasks ours solved one more and lost none (docs/planning.md,
+  // 2026-12-24). False: stop (no_plan), as before.
+  bool keep_unlikely_when_nothing_else = true;
   // When every node within max_depth has been expanded and none reaches the goal, return the
   // path to the best node (status depth_limited) instead of nothing (no_plan), as real-time
   // search commits to a first action whenever it has one. Off: on the 100-task suite it left
@@ -104,6 +110,9 @@ struct PlanResult {
   long motionless = 0;  // successors dropped because they leave the object where it is
   long unlikely = 0;    // successors dropped because p < PlannerOptions::min_probability
   double best_p = 0;    // largest p among the root's successors
+  // The start's successors are all below PlannerOptions::min_probability and were kept anyway
+  // (keep_unlikely_when_nothing_else).
+  bool start_below_floor = false;
   // RTA*'s value of the start: the second-best f over the root's successors, each successor
   // valued by the smallest f generated below it (the best one's when it is the only one);
   // empty when the root had none. The loop stores it in its CostToGoMemory.

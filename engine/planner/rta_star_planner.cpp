@@ -10,7 +10,8 @@
 // first, the path to the best open node is returned (status budget_exhausted): the generated
 // node with the smallest f: real-time search commits to its first action anyway. A search
 // that expanded every node within the depth without reaching the goal ends no_plan, or, with
-// commit_when_depth_limited, returns the path to its best node (status depth_limited).
+// commit_when_depth_limited, returns the path to its best node (status depth_limited), as it
+// does when the start kept its actions below the probability floor (there is nothing else).
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -98,7 +99,9 @@ class RtaStarPlanner : public Planner {
       return finish(PlanStatus::kNoPlan, "no applicable action at the start", -1);
     const std::string exhausted = "every node within depth " + std::to_string(options.max_depth) +
                                   " expanded, none reaches the goal";
-    if (!options.commit_when_depth_limited) return finish(PlanStatus::kNoPlan, exhausted, -1);
+    // A start kept below the floor is there to be tried, whatever lies beyond it.
+    if (!options.commit_when_depth_limited && !result.start_below_floor)
+      return finish(PlanStatus::kNoPlan, exhausted, -1);
     return finish(PlanStatus::kDepthLimited, exhausted + "; path to the best node",
                   best_open(open));
   }
@@ -165,12 +168,23 @@ class RtaStarPlanner : public Planner {
     };
     const int parent_topples = topples(state.pose);
     std::vector<int> children;
+    // The floor keeps hopeless actions out while there are others; at a start where it would
+    // leave nothing, the run would end there, so the start keeps them after all (the option).
+    double floor = options.min_probability;
+    if (id == 0 && options.keep_unlikely_when_nothing_else) {
+      bool any = false;
+      for (size_t i = 0; i < kept.size() && !any; ++i)
+        any = p[i] >= floor &&
+              !poses_within(state.pose, poses[i], options.min_motion, options.min_rotation);
+      if (!any) floor = 0;
+      result->start_below_floor = !any;
+    }
     for (size_t i = 0; i < kept.size(); ++i) {
       if (poses_within(state.pose, poses[i], options.min_motion, options.min_rotation)) {
         ++result->motionless;
         continue;
       }
-      if (p[i] < options.min_probability) {
+      if (p[i] < floor) {
         ++result->unlikely;
         continue;
       }

@@ -491,7 +491,9 @@ TEST(Planner, HopelessActionsAreNoSuccessors) {
   GridGenerator gen(0.05, 1, false);
   LabelScorer scorer;
   Fixture f(gen, scorer, make_pose({0.1, 0, 0.05}));
-  const PlanResult floor = f.planner->plan(f.problem, {});
+  PlannerOptions stop;
+  stop.keep_unlikely_when_nothing_else = false;
+  const PlanResult floor = f.planner->plan(f.problem, stop);
   EXPECT_EQ(floor.status, PlanStatus::kNoPlan) << floor.message;
   EXPECT_TRUE(floor.steps.empty());
   EXPECT_EQ(floor.unlikely, 4);
@@ -500,6 +502,31 @@ TEST(Planner, HopelessActionsAreNoSuccessors) {
   const PlanResult all = f.planner->plan(f.problem, o);
   EXPECT_EQ(all.unlikely, 0);
   EXPECT_FALSE(all.steps.empty()) << all.message;
+}
+
+// Every start action below the floor: the run would end with nothing tried (as it does with
+// keep_unlikely_when_nothing_else off, HopelessActionsAreNoSuccessors). By default the start
+// keeps them (and says so); deeper nodes still apply the floor, so the tree ends after one step
+// and the planner commits to its best node.
+TEST(Planner, AStartWithOnlyUnlikelyActionsKeepsThem) {
+  GridGenerator gen(0.05, 1, false);
+  LabelScorer scorer;  // contact-0: p = 0
+  Fixture f(gen, scorer, make_pose({0.1, 0, 0.05}));
+  const PlannerOptions o;
+  const PlanResult r = f.planner->plan(f.problem, o);
+  EXPECT_TRUE(r.start_below_floor);
+  EXPECT_EQ(r.status, PlanStatus::kDepthLimited) << r.message;  // nothing beyond: tried anyway
+  ASSERT_EQ(r.steps.size(), 1u) << r.message;
+  EXPECT_NEAR(r.steps[0].predicted.translation().x(), 0.05, 1e-9);
+  EXPECT_EQ(r.steps[0].p, 0.0);
+  EXPECT_GT(r.unlikely, 0);  // the children's children
+  // One likely action at the start: the floor applies there as usual.
+  GridGenerator gen2(0.05, 2, false);  // contact-1: p = 0.9
+  Fixture f2(gen2, scorer, make_pose({0.1, 0, 0.05}));
+  const PlanResult likely = f2.planner->plan(f2.problem, o);
+  EXPECT_FALSE(likely.start_below_floor);
+  ASSERT_FALSE(likely.steps.empty()) << likely.message;
+  EXPECT_DOUBLE_EQ(likely.steps[0].p, 0.9);
 }
 
 TEST(Planner, FailureCostNamesRoundTrip) {
