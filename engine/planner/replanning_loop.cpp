@@ -192,8 +192,7 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
         (plan.remembered ? ", " + std::to_string(plan.remembered) + " at states left before" : "") +
         ", best p " + fmt("%.2f", plan.best_p) +
         (plan.start_below_floor ? " (all below the floor, kept)" : "") + ": " +
-        to_string(plan.status) + " (" +
-        plan.message + ")");
+        to_string(plan.status) + " (" + plan.message + ")");
     if (plan.steps.empty()) {
       result.message = std::string("planner: ") + to_string(plan.status) + ": " + plan.message;
       break;

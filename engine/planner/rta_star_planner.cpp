@@ -249,8 +249,7 @@ class RtaStarPlanner : public Planner {
       const Node& parent = nodes_[static_cast<size_t>(c.parent)];
       const double to_go = v[n] < none ? std::max(c.to_go, v[n]) : c.to_go;
       const double p = c.step.p;
-      const double value =
-          (c.g - parent.g) + p * (to_go + c.after) + (1 - p) * c.if_failed;
+      const double value = (c.g - parent.g) + p * (to_go + c.after) + (1 - p) * c.if_failed;
       double& vp = v[static_cast<size_t>(c.parent)];
       vp = std::min(vp, value);
     }

@@ -335,19 +335,24 @@ TEST(Planner, SmallerFailurePenaltyPrefersProgressOverLikelihood) {
   EXPECT_DOUBLE_EQ(r.steps[0].p, 0.5);
 }
 
-class CertainScorer : public Scorer {
+// The same p for every action.
+class ConstantScorer : public Scorer {
  public:
-  std::string name() const override { return "certain"; }
+  explicit ConstantScorer(double p) : p_(p) {}
+  std::string name() const override { return "constant"; }
   ScoreResult score(const PlanningState&, const std::vector<Action>& actions) override {
-    return {true, "", std::vector<double>(actions.size(), 1.0)};
+    return {true, "", std::vector<double>(actions.size(), p_)};
   }
+
+ private:
+  double p_;
 };
 
 // RTA*: one expansion towards a goal 30 cm along +x. Without memory the +x move wins (f = 0.05 +
 // 0.25) and the start is worth the second-best f, a sideways move's 0.05 + |(0.3, 0.05)|. When
 // the loop remembers that the state 5 cm along +x cost 1.0 to go on from, a sideways move wins.
 TEST(Planner, RememberedCostToGoSteersAwayFromAStateLeftBefore) {
-  CertainScorer scorer;
+  ConstantScorer scorer(1.0);
   OneExpansionTowardsX t(scorer);
   const PlanResult fresh = t.plan();
   ASSERT_EQ(fresh.steps.size(), 1u) << fresh.message;
@@ -369,7 +374,7 @@ TEST(Planner, RememberedCostToGoSteersAwayFromAStateLeftBefore) {
 // A remembered value below the heuristic's distance changes nothing (values are lower bounds on
 // what is left, the larger one counts).
 TEST(Planner, RememberedCostToGoBelowTheDistanceIsIgnored) {
-  CertainScorer scorer;
+  ConstantScorer scorer(1.0);
   OneExpansionTowardsX t(scorer);
   CostToGoMemory visited(t.f.problem.start.primitive);
   visited.raise(make_pose({0.05, 0, 0.05}), 0.1);  // D to the goal is 0.25
@@ -380,20 +385,12 @@ TEST(Planner, RememberedCostToGoBelowTheDistanceIsIgnored) {
   EXPECT_EQ(r.remembered, 0);
 }
 
-class EvenOdds : public Scorer {
- public:
-  std::string name() const override { return "even-odds"; }
-  ScoreResult score(const PlanningState&, const std::vector<Action>& actions) override {
-    return {true, "", std::vector<double>(actions.size(), 0.5)};
-  }
-};
-
 // LSS-LRTA*: two expansions towards a goal 30 cm along +x, every action at p = 0.5. The +x
 // child is expanded second; it is worth its best successor's d + h, the next +x move's
 // 0.05 + 0.5 * 0.20 + 0.5 * 1 = 0.65, well above its distance of 0.25 to the goal. The start is
 // not among the values (its own RTA* rule, start_value, covers it).
 TEST(Planner, ExpandedNodesAreWorthTheirBestSuccessor) {
-  EvenOdds scorer;
+  ConstantScorer scorer(0.5);
   OneExpansionTowardsX t(scorer);
   t.options.max_expansions = 2;
   const PlanResult r = t.plan();
