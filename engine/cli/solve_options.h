@@ -35,7 +35,7 @@ struct SolveRunOptions {
   ProbabilityCalibration calibration;                                 // --p-calibration
   double failure_penalty = PlannerOptions{}.failure_penalty;          // --failure-penalty
   bool commit_when_depth_limited =
-      PlannerOptions{}.commit_when_depth_limited;  // --commit-depth-limited
+      PlannerOptions{}.commit_when_depth_limited;  // --stop-depth-limited sets false
   bool keep_unlikely_when_nothing_else =
       PlannerOptions{}.keep_unlikely_when_nothing_else;  // --stop-below-floor sets false
 };
@@ -78,9 +78,13 @@ inline void add_failure_cost_option(CLI::App& app, SolveRunOptions* o) {
       "--stop-below-floor", [o] { o->keep_unlikely_when_nothing_else = false; },
       "When every action at the start is below --min-probability, stop (no_plan); by "
       "default the planner then plans with those actions");
-  app.add_flag("--commit-depth-limited", o->commit_when_depth_limited,
-               "When every node within the depth limit is expanded without reaching the goal, "
-               "execute the first action towards the best node instead of stopping (no_plan)");
+  app.add_flag_callback(
+      "--stop-depth-limited", [o] { o->commit_when_depth_limited = false; },
+      "When every node within the depth limit is expanded without reaching the goal, stop "
+      "(no_plan); by default the first action towards the best node is executed");
+  app.add_flag_callback(
+      "--commit-depth-limited", [o] { o->commit_when_depth_limited = true; },
+      "The default since 2026-12-24 (kept for older command lines)");
   app.add_option_function<std::vector<double>>(
          "--p-calibration",
          [o](const std::vector<double>& v) {
@@ -152,7 +156,7 @@ inline std::vector<std::string> solve_arguments(const SolveRunOptions& o) {
     args.insert(args.end(), {"--stable-pose-penalty", std::to_string(o.stable_pose_penalty)});
   if (o.failure_penalty != PlannerOptions{}.failure_penalty)
     args.insert(args.end(), {"--failure-penalty", std::to_string(o.failure_penalty)});
-  if (o.commit_when_depth_limited) args.push_back("--commit-depth-limited");
+  if (!o.commit_when_depth_limited) args.push_back("--stop-depth-limited");
   if (!o.keep_unlikely_when_nothing_else) args.push_back("--stop-below-floor");
   if (!o.calibration.identity())
     args.insert(args.end(), {"--p-calibration", std::to_string(o.calibration.scale) + "," +

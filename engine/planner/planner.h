@@ -61,11 +61,11 @@ struct PlannerOptions {
   bool keep_unlikely_when_nothing_else = true;
   // When every node within max_depth has been expanded and none reaches the goal, return the
   // path to the best node (status depth_limited) instead of nothing (no_plan), as real-time
-  // search commits to a first action whenever it has one. Off: on the 100-task suite it left
-  // success unchanged (ours 9 %, no-pc 12 %) and raised plan time per task from 6.5 to 10.6 s
-  // (docs/planning.md, 2026-12-21); re-measured 2026-12-23: ours 24 -> 25 %, no-pc 28 -> 30 %,
-  // none lost, within the noise. On, an unreachable goal would cost the loop all its actions.
-  bool commit_when_depth_limited = false;
+  // search commits to a first action whenever it has one. It can only add solved tasks (the
+  // loop would stop there otherwise): on 2026-12-24 ours +5 (seed-3 suite 50 -> 54 %, suite100
+  // +1) and no-pc +1 of 240 tasks, none lost (docs/planning.md), so it is on since; the price
+  // is that an unreachable goal costs the loop all its actions instead of ending no_plan.
+  bool commit_when_depth_limited = true;
   // Added to the heuristic per 90 deg topple still between a state and the goal's stable pose
   // (GoalTest::stable_pose_changes), on both branches: h = p * (D(child, goal) + c * k(child))
   // + (1 - p) * (fail + c * k(parent)). D counts the rotation but not that only a topple or a

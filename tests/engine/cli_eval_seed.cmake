@@ -1,6 +1,6 @@
 # `shelfplan eval --seed S` runs every worker with seed S (recorded in each run's JSON), and
 # without --seed each worker keeps its task file's seed; `--failure-cost` and
-# `--stable-pose-penalty`, `--p-calibration`, `--failure-penalty` and `--commit-depth-limited` reach
+# `--stable-pose-penalty`, `--p-calibration`, `--failure-penalty` and `--stop-depth-limited` reach
 # the workers too. One task (the demo), method no-pc: a few
 # seconds per eval.
 cmake_policy(SET CMP0054 NEW)
@@ -35,12 +35,12 @@ function(run_eval runs)
   set(penalty ${penalty} PARENT_SCOPE)
 endfunction()
 run_eval(${OUT}/eval_seed_runs_task)
-if(NOT seed EQUAL 3 OR NOT cost STREQUAL "reference" OR NOT penalty EQUAL 1 OR commit)
+if(NOT seed EQUAL 3 OR NOT cost STREQUAL "reference" OR NOT penalty EQUAL 1 OR NOT commit)
   message(FATAL_ERROR "without --seed the worker ran with seed ${seed} (task file: 3), cost ${cost}, stable-pose penalty ${penalty}")
 endif()
 run_eval(${OUT}/eval_seed_runs_5 --seed 5 --failure-cost stay-put --stable-pose-penalty 0
-         --p-calibration 1.5,0.25 --failure-penalty 0.5 --commit-depth-limited)
+         --p-calibration 1.5,0.25 --failure-penalty 0.5 --stop-depth-limited)
 if(NOT seed EQUAL 5 OR NOT cost STREQUAL "stay-put" OR NOT penalty EQUAL 0 OR NOT scale EQUAL 1.5
-   OR NOT fpen EQUAL 0.5 OR NOT commit)
-  message(FATAL_ERROR "eval --seed 5 --failure-cost stay-put --stable-pose-penalty 0 --commit-depth-limited: the worker ran with seed ${seed}, cost ${cost}, stable-pose penalty ${penalty}, commit ${commit}")
+   OR NOT fpen EQUAL 0.5 OR commit)
+  message(FATAL_ERROR "eval --seed 5 --failure-cost stay-put --stable-pose-penalty 0 --stop-depth-limited: the worker ran with seed ${seed}, cost ${cost}, stable-pose penalty ${penalty}, commit ${commit}")
 endif()

@@ -247,7 +247,7 @@ TEST(Planner, UnreachableGoalWithinDepthCommitsToTheBestNode) {
 }
 
 TEST(Planner, UnreachableGoalWithinDepthIsNoPlan) {
-  // By default (commit_when_depth_limited off) an exhausted tree ends the search without a plan.
+  // With commit_when_depth_limited off an exhausted tree ends the search without a plan.
   GridGenerator gen(0.05, 1, false);
   const PlanResult r = plan_whole_tree(gen, 2);
   EXPECT_EQ(r.status, PlanStatus::kNoPlan) << r.message;
