@@ -9,9 +9,9 @@
 // the path to the one of them with the smallest f. When the expansions or the time run out
 // first, the path to the best open node is returned (status budget_exhausted): the generated
 // node with the smallest f: real-time search commits to its first action anyway. A search
-// that expanded every node within the depth without reaching the goal ends no_plan, or, with
-// commit_when_depth_limited, returns the path to its best node (status depth_limited), as it
-// does when the start kept its actions below the probability floor (there is nothing else).
+// that expanded every node within the depth without reaching the goal returns the path to its
+// best node too (status depth_limited), or with commit_when_depth_limited off ends no_plan,
+// unless the start kept its actions below the probability floor (there is nothing else).
 #include <algorithm>
 #include <array>
 #include <chrono>
