@@ -34,11 +34,15 @@ struct Node {
   int first = -1;  // the root's successor this node descends from (itself at depth 1)
   PlanningState state;
   PlannedStep step;  // the incoming action (unused at the root)
-  double g = 0, h = 0;
-  // h's parts, kept so that expanded nodes can be valued from their successors afterwards:
-  // h = p * (to_go + after) + (1 - p) * if_failed.
+  double g = 0;
+  // The heuristic's parts, kept so that expanded nodes can be valued from their successors
+  // afterwards (expanded_values): h = p * (to_go + after) + (1 - p) * if_failed, p the incoming
+  // action's (1 at the root, whose h is its distance to the goal).
   double to_go = 0, after = 0, if_failed = 0;
-  double f() const { return g + h; }
+  double h() const { return h_with(to_go); }
+  // h with another distance to go (an expanded successor's own value in its place).
+  double h_with(double go) const { return step.p * (go + after) + (1 - step.p) * if_failed; }
+  double f() const { return g + h(); }
 };
 
 class RtaStarPlanner : public Planner {
@@ -54,7 +58,10 @@ class RtaStarPlanner : public Planner {
     PlanResult result;
     nodes_.clear();
     successors_.clear();  // per planning call: the start's primitive and goal change
-    nodes_.push_back({-1, 0, -1, problem.start, {}, 0, problem.goal.distance(problem.start.pose)});
+    Node root;
+    root.state = problem.start;
+    root.to_go = problem.goal.distance(problem.start.pose);
+    nodes_.push_back(std::move(root));
     auto finish = [&](PlanStatus status, std::string message, int node) {
       result.start_value = start_value();
       result.expanded_values = expanded_values();
@@ -170,13 +177,13 @@ class RtaStarPlanner : public Planner {
     std::vector<int> children;
     // The floor keeps hopeless actions out while there are others; at a start where it would
     // leave nothing, the run would end there, so the start keeps them after all (the option).
-    double floor = options.min_probability;
+    double min_p = options.min_probability;
     if (id == 0 && options.keep_unlikely_when_nothing_else) {
       bool any = false;
       for (size_t i = 0; i < kept.size() && !any; ++i)
-        any = p[i] >= floor &&
+        any = p[i] >= min_p &&
               !poses_within(state.pose, poses[i], options.min_motion, options.min_rotation);
-      if (!any) floor = 0;
+      if (!any) min_p = 0;
       result->start_below_floor = !any;
     }
     for (size_t i = 0; i < kept.size(); ++i) {
@@ -184,7 +191,7 @@ class RtaStarPlanner : public Planner {
         ++result->motionless;
         continue;
       }
-      if (p[i] < floor) {
+      if (p[i] < min_p) {
         ++result->unlikely;
         continue;
       }
@@ -201,7 +208,6 @@ class RtaStarPlanner : public Planner {
       child.to_go = distance_to_go(problem, poses[i], result);
       child.after = c * topples(poses[i]);
       child.if_failed = fail + c * parent_topples;
-      child.h = p[i] * (child.to_go + child.after) + (1 - p[i]) * child.if_failed;
       if (id == 0) result->best_p = std::max(result->best_p, p[i]);
       children.push_back(static_cast<int>(nodes_.size()));
       nodes_.push_back(std::move(child));
@@ -248,8 +254,7 @@ class RtaStarPlanner : public Planner {
       const Node& c = nodes_[n];
       const Node& parent = nodes_[static_cast<size_t>(c.parent)];
       const double to_go = v[n] < none ? std::max(c.to_go, v[n]) : c.to_go;
-      const double p = c.step.p;
-      const double value = (c.g - parent.g) + p * (to_go + c.after) + (1 - p) * c.if_failed;
+      const double value = (c.g - parent.g) + c.h_with(to_go);
       double& vp = v[static_cast<size_t>(c.parent)];
       vp = std::min(vp, value);
     }
