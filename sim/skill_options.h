@@ -124,6 +124,14 @@ struct SkillOptions {
   double rest_angular_speed = 5 * M_PI / 180;  // rad/s
   double rest_window = 0.15;                   // s
   double rest_time_limit = 2.0;                // s
+  // Closed fingers (an HFVC contact, any move with the hand shut) can be held shut by the
+  // motor's force instead of the 300 N/m position spring: the Panda's gripper is driven through
+  // a self-locking spindle, so a real closed finger does not give way to a contact's shear. The
+  // spring lets a top slide's drag along the opening axis push one finger 10 mm open while the
+  // object stands still (docs/sim.md). Off (0 = the spring): measured on 140 tasks it solved
+  // fewer (ours 72 -> 69, no-pc 70 -> 63) with the data and model made with the spring.
+  double closed_finger_force = 0;      // N per finger (the Panda hand: 70 N continuous)
+  double closed_finger_width = 0.001;  // m per finger: at most this open counts as closed
   // Pick-and-place.
   double grasp_force = 20;         // N per finger
   double lift_height = 0.04;       // m

@@ -40,6 +40,10 @@ SkillRunner::SkillRunner(World& world, const SkillOptions& options, Outcome* out
   cartesian_.reset(world.tcp_pose(), world.q());
   fingers_.mode = FingerCommand::Mode::kPosition;
   fingers_.position = world.q()[panda::kFingerDof0];
+  if (options.closed_finger_force > 0 && fingers_.position <= options.closed_finger_width) {
+    fingers_.mode = FingerCommand::Mode::kForce;
+    fingers_.force = options.closed_finger_force;
+  }
   cartesian_.set_fingers(fingers_);
   joint_.set_fingers(fingers_);
 }

@@ -116,6 +116,48 @@ TEST(HfvcSkill, TopContactSlideDragsABoxAlongTheWall) {
   EXPECT_TRUE(out.preconditions_satisfied) << out.message;
 }
 
+// suite-1 task_000's lying sugar box 2 mm from the back wall, dragged 15 cm along y by a press
+// on its top: the hand comes in rolled so that the fingers open along y, the drag's direction.
+// Held by the default 300 N/m position spring the contact finger is pushed 10 mm open and the
+// box moves 3 mm; held shut by the motor's force (SkillOptions::closed_finger_force) it drags it.
+double max_finger_opening(const ExecutionLog& log) {
+  double open = 0;
+  for (const LogRow& r : log.rows)
+    if (r.phase == "hfvc")
+      open = std::max({open, std::abs(r.q[panda::kFingerDof0]), std::abs(r.q[panda::kFingerDof0 + 1])});
+  return open;
+}
+
+TEST(HfvcSkill, AClosedHandDoesNotGiveWayToATopSlidesDragAlongItsFingers) {
+  WorldSpec spec = standard_world_spec();
+  spec.object.primitive = Primitive::cuboid(0.032, 0.148, 0.054);
+  spec.object.mass = 0.514;
+  spec.object.friction = 0.5;
+  spec.object_pose.translation() << 0.1816, 0.0253, 0.027;
+  HfvcParameter p;
+  p.label = "top-slide-along-the-back-wall";
+  p.contact_point << -0.008, 0.037, 0.027;
+  p.contact_normal << 0, 0, 1;
+  p.subgoal = spec.object_pose;
+  p.subgoal.translation().y() = -0.1227;
+  SkillOptions spring;
+  spring.log_period = 10;
+  spring.closed_finger_force = 0;
+  SkillOptions held_options = spring;
+  held_options.closed_finger_force = 35;
+  World spring_world(spec), held_world(spec);
+  ExecutionLog spring_log, held_log;
+  const Outcome sprung = execute_hfvc(spring_world, p, spring, &spring_log);
+  const Outcome held = execute_hfvc(held_world, p, held_options, &held_log);
+  ASSERT_EQ(held.status, ExecutionStatus::kCompleted) << held.message;
+  EXPECT_GT(max_finger_opening(spring_log), 0.003) << sprung.message;
+  EXPECT_LT(max_finger_opening(held_log), 0.001);
+  const double moved = spec.object_pose.translation().y() - held.reached_pose.translation().y();
+  EXPECT_GE(moved, 0.05) << held.message;
+  EXPECT_TRUE(held.preconditions_satisfied) << held.message;
+  EXPECT_LT(held.add_to_subgoal, sprung.add_to_subgoal - 0.05);
+}
+
 TEST(HfvcSkill, AssumedHandFrictionStaysAboveTheFloorsWhenThePadsCan) {
   EXPECT_DOUBLE_EQ(assumed_hand_friction(1.0, 0.4, 0.5), 0.5);   // plain margin
   EXPECT_DOUBLE_EQ(assumed_hand_friction(1.0, 0.6, 0.5), 0.8);   // half the surplus
