@@ -2,7 +2,9 @@
 shelfplan_add_test(geometry_tests geometry shelfplan_geometry)
 shelfplan_add_test(optim_tests optim shelfplan_optim)
 shelfplan_add_test(sim_tests sim shelfplan_sim)
-shelfplan_add_test(precondition_tests precondition shelfplan_precondition)
+shelfplan_add_test(precondition_tests precondition shelfplan_precondition HDF5::HDF5)
+# The dataset tests look inside the files they write (what the format spends on bookkeeping).
+target_include_directories(precondition_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 shelfplan_add_test(engine_tests engine shelfplan_engine)
 
 # End-to-end checks of the command line: exit codes and messages.

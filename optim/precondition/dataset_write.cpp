@@ -237,8 +237,10 @@ void write_file(const std::string& path, const Dataset& d, const DatasetWriteOpt
   H5Pset_obj_track_times(fcpl, false);  // the root group's times
   H5::FileCreatPropList create(fcpl);
   H5::FileAccPropList access;
-  // v1.8 format at least: checksummed metadata, so corruption is detected on open.
-  access.setLibverBounds(H5F_LIBVER_V18, H5F_LIBVER_V110);
+  // The 1.10 format: checksummed metadata (corruption is detected on open), and fixed-size
+  // chunked columns get a compact chunk index; under the 1.8 format each column's v1 B-tree
+  // node took ~2.7 KB however few chunks it held, 72 % of a two-scene shard.
+  access.setLibverBounds(H5F_LIBVER_V110, H5F_LIBVER_V110);
   H5::H5File file(path, H5F_ACC_EXCL, create, access);
   const ColumnOptions o{options.deflate_level, options.chunk_rows};
   write_info(file, d);

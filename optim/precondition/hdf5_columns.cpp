@@ -22,9 +22,9 @@ H5::Group create_group(H5::Group& parent, const std::string& name) {
 H5::DataSet create_column(H5::Group& group, const std::string& name, const H5::DataType& file_type,
                           size_t rows, size_t cols, const ColumnOptions& options) {
   const int rank = cols ? 2 : 1;
-  hsize_t dims[2] = {rows, cols}, maxdims[2] = {H5S_UNLIMITED, cols};
+  hsize_t dims[2] = {rows, cols};
   hsize_t chunk[2] = {std::clamp<hsize_t>(rows, 1, options.chunk_rows), std::max<hsize_t>(cols, 1)};
-  H5::DataSpace space(rank, dims, maxdims);
+  H5::DataSpace space(rank, dims);
   H5::DSetCreatPropList dcpl;
   dcpl.setChunk(rank, chunk);
   // HDF5 refuses filters on variable-length data (their chunks hold heap references only).

@@ -2,6 +2,7 @@
 // failed write leaves nothing, and damaged files are refused with a message naming them.
 #include "optim/precondition/dataset.h"
 
+#include <H5Cpp.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -231,6 +232,36 @@ TEST(Dataset, EmptyDatasetRoundTrips) {
   ASSERT_TRUE(st.ok) << st.message;
   EXPECT_TRUE(r.scenes.empty());
   EXPECT_TRUE(r.executions.empty());
+  fs::remove_all(dir);
+}
+
+// Every column's raw bytes, summed (H5Ovisit over the file).
+herr_t add_storage(hid_t obj, const char* name, const H5O_info_t* info, void* sums) {
+  if (info->type != H5O_TYPE_DATASET) return 0;
+  const hid_t ds = H5Dopen2(obj, name, H5P_DEFAULT);
+  auto* s = static_cast<std::pair<size_t, size_t>*>(sums);
+  s->first += H5Dget_storage_size(ds);
+  ++s->second;
+  H5Dclose(ds);
+  return 0;
+}
+
+// The format's bookkeeping per column stays small: with the 1.8 format's extendable columns
+// each column's chunk B-tree node took ~2.7 KB, 72 % of a two-scene shard.
+TEST(Dataset, AShardIsMostlyItsColumns) {
+  const fs::path dir = temp_dir("size");
+  const std::string path = (dir / "a.h5").string();
+  ASSERT_TRUE(write_dataset(path, sample_dataset()).ok);
+  std::pair<size_t, size_t> sums{0, 0};  // bytes, columns
+  {
+    const H5::H5File file(path, H5F_ACC_RDONLY);
+    H5Ovisit(file.getId(), H5_INDEX_NAME, H5_ITER_NATIVE, add_storage, &sums);
+  }
+  ASSERT_GT(sums.second, 40u);
+  const double per_column =
+      static_cast<double>(fs::file_size(path) - sums.first) / static_cast<double>(sums.second);
+  EXPECT_LT(per_column, 1024) << sums.second << " columns, " << sums.first << " bytes of data in "
+                              << fs::file_size(path);
   fs::remove_all(dir);
 }
 
