@@ -175,19 +175,20 @@ class RtaStarPlanner : public Planner {
     };
     const int parent_topples = topples(state.pose);
     std::vector<int> children;
+    auto motionless = [&](size_t i) {
+      return poses_within(state.pose, poses[i], options.min_motion, options.min_rotation);
+    };
     // The floor keeps hopeless actions out while there are others; at a start where it would
     // leave nothing, the run would end there, so the start keeps them after all (the option).
     double min_p = options.min_probability;
     if (id == 0 && options.keep_unlikely_when_nothing_else) {
       bool any = false;
-      for (size_t i = 0; i < kept.size() && !any; ++i)
-        any = p[i] >= min_p &&
-              !poses_within(state.pose, poses[i], options.min_motion, options.min_rotation);
+      for (size_t i = 0; i < kept.size() && !any; ++i) any = p[i] >= min_p && !motionless(i);
       if (!any) min_p = 0;
       result->start_below_floor = !any;
     }
     for (size_t i = 0; i < kept.size(); ++i) {
-      if (poses_within(state.pose, poses[i], options.min_motion, options.min_rotation)) {
+      if (motionless(i)) {
         ++result->motionless;
         continue;
       }

@@ -124,7 +124,8 @@ double max_finger_opening(const ExecutionLog& log) {
   double open = 0;
   for (const LogRow& r : log.rows)
     if (r.phase == "hfvc")
-      open = std::max({open, std::abs(r.q[panda::kFingerDof0]), std::abs(r.q[panda::kFingerDof0 + 1])});
+      open = std::max(
+          {open, std::abs(r.q[panda::kFingerDof0]), std::abs(r.q[panda::kFingerDof0 + 1])});
   return open;
 }
 
