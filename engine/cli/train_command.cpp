@@ -38,6 +38,12 @@ class TrainCommand : public Command {
         ->check(CLI::Range(1e-6, 1.0));
     app.add_option("--weight-decay", options_.weight_decay, "Adam weight decay")
         ->check(CLI::Range(0.0, 1.0));
+    app.add_option("--lr-schedule", schedule_,
+                   "constant | cosine (from --lr down to --final-lr-fraction of it)")
+        ->check(CLI::IsMember({"constant", "cosine"}));
+    app.add_option("--final-lr-fraction", options_.final_lr_fraction,
+                   "cosine: the last epoch's learning rate over --lr")
+        ->check(CLI::Range(1e-4, 1.0));
     app.add_option("--threads", options_.threads, "Torch threads")->check(CLI::Range(1, 64));
     app.add_option("--held-out", held_out_,
                    "Fraction of examples held out for validation (extreme object scales)")
@@ -53,6 +59,8 @@ class TrainCommand : public Command {
     Progress progress(common.quiet);
     for (const std::string& d : dirs_) data_ += (data_.empty() ? "" : " ") + d;
     options_.variant = *parse_variant(variant_);
+    options_.lr_schedule = schedule_ == "cosine" ? LearningRateSchedule::kCosine
+                                                 : LearningRateSchedule::kConstant;
     options_.seed = common.seed;
     if (loss_png_.empty()) {
       std::string base = out_;
@@ -81,10 +89,10 @@ class TrainCommand : public Command {
     char about[512];
     std::snprintf(about, sizeof about,
                   "%s: %zu shards, %zu scenes, %zu train examples (%zu positive); seed %llu, "
-                  "batch %d, lr %g",
+                  "batch %d, lr %g (%s)",
                   data_.c_str(), load.files, load.scenes, train.examples.size(), train.positives(),
                   static_cast<unsigned long long>(options_.seed), options_.batch_size,
-                  options_.learning_rate);
+                  options_.learning_rate, schedule_.c_str());
     options_.trained_on = about;
     const auto wall = std::chrono::steady_clock::now();
     std::vector<EpochReport> reports;
@@ -178,7 +186,7 @@ class TrainCommand : public Command {
   }
 
   std::vector<std::string> dirs_;
-  std::string data_, out_, variant_ = "full", loss_png_;
+  std::string data_, out_, variant_ = "full", loss_png_, schedule_ = "constant";
   double held_out_ = 0.1;
   size_t max_examples_ = 0;
   TrainOptions options_;

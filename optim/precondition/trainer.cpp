@@ -185,6 +185,14 @@ std::vector<double> raw_logits(const PreconditionModel& model, const TrainingSet
   return logits;
 }
 
+double epoch_learning_rate(const TrainOptions& opt, int epoch) {
+  if (opt.lr_schedule == LearningRateSchedule::kConstant || opt.epochs <= 1)
+    return opt.learning_rate;
+  const double t = static_cast<double>(std::clamp(epoch, 1, opt.epochs) - 1) / (opt.epochs - 1);
+  const double lo = opt.learning_rate * opt.final_lr_fraction;
+  return lo + 0.5 * (opt.learning_rate - lo) * (1.0 + std::cos(M_PI * t));
+}
+
 TrainResult train_model(const TrainingSet& train, const TrainingSet& validation,
                         const TrainOptions& opt, PreconditionModel* model) {
   TrainResult result;
@@ -197,6 +205,8 @@ TrainResult train_model(const TrainingSet& train, const TrainingSet& validation,
   if (std::string m = check_set(train, "training"); !m.empty()) return bad(m);
   if (std::string m = check_set(validation, "validation"); !m.empty()) return bad(m);
   if (opt.epochs < 1 || opt.batch_size < 1) return bad("epochs and batch size must be >= 1");
+  if (!(opt.final_lr_fraction > 0 && opt.final_lr_fraction <= 1))
+    return bad("final learning-rate fraction must be in (0, 1]");
 
   // Same seed -> same model: seeded initialisation, fixed thread count, deterministic kernels.
   torch::manual_seed(opt.seed);
@@ -229,6 +239,9 @@ TrainResult train_model(const TrainingSet& train, const TrainingSet& validation,
     const auto epoch_start = Clock::now();
     std::iota(order.begin(), order.end(), size_t{0});
     std::shuffle(order.begin(), order.end(), rng);
+    for (auto& group : adam.param_groups())
+      static_cast<torch::optim::AdamOptions&>(group.options())
+          .lr(epoch_learning_rate(opt, epoch));
     impl->net->train();
     Totals t;
     for (size_t begin = 0; begin < order.size(); begin += opt.batch_size) {

@@ -11,6 +11,12 @@
 
 namespace shelfplan::precondition {
 
+// How the Adam step size changes over the epochs.
+enum class LearningRateSchedule {
+  kConstant,  // learning_rate throughout
+  kCosine,    // half a cosine from learning_rate (epoch 1) down to final_lr_fraction of it
+};
+
 struct TrainOptions {
   ModelVariant variant = ModelVariant::kFull;
   ModelSizes sizes;
@@ -18,6 +24,8 @@ struct TrainOptions {
   int batch_size = 64;
   double learning_rate = 1e-3;
   double weight_decay = 0.0;
+  LearningRateSchedule lr_schedule = LearningRateSchedule::kConstant;
+  double final_lr_fraction = 0.02;  // cosine: the last epoch's rate over learning_rate
   double dyn_weight = 1.0;  // weight of the ADD loss (in units of 0.1 m) against the BCE
   uint64_t seed = 0;
   // 1: measured under the shared load here, 2 threads trained 4.6x slower (OpenMP spinning
@@ -38,6 +46,9 @@ struct EpochReport {
   double seconds = 0;
   bool best = false;  // lowest validation objective so far (BCE, + dyn_weight * ADD for dyn)
 };
+
+// The learning rate of a 1-based epoch under opt's schedule.
+double epoch_learning_rate(const TrainOptions& opt, int epoch);
 
 enum class TrainStatus { kOk, kBadInput };
 

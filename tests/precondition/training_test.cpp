@@ -48,6 +48,33 @@ TEST(PreconditionTraining, TinyModelOverfitsTinySet) {
   EXPECT_EQ(correct, set.examples.size());
 }
 
+TEST(PreconditionTraining, CosineScheduleFallsFromTheRateToItsFraction) {
+  TrainOptions o = tiny_options(ModelVariant::kFull, 11, 1);
+  o.lr_schedule = LearningRateSchedule::kCosine;
+  o.final_lr_fraction = 0.1;
+  EXPECT_DOUBLE_EQ(epoch_learning_rate(o, 1), o.learning_rate);
+  EXPECT_NEAR(epoch_learning_rate(o, 6), 0.55 * o.learning_rate, 1e-12);  // half way
+  EXPECT_NEAR(epoch_learning_rate(o, 11), 0.1 * o.learning_rate, 1e-12);
+  for (int e = 2; e <= 11; ++e)
+    EXPECT_LT(epoch_learning_rate(o, e), epoch_learning_rate(o, e - 1)) << "epoch " << e;
+  o.lr_schedule = LearningRateSchedule::kConstant;
+  EXPECT_DOUBLE_EQ(epoch_learning_rate(o, 11), o.learning_rate);
+}
+
+TEST(PreconditionTraining, TheScheduleReachesTheOptimiser) {
+  // Same seed: epoch 1 runs at the same rate under both schedules, later epochs do not.
+  const TrainingSet set = testing::synthetic_set(4, 8, 1);
+  TrainOptions constant = tiny_options(ModelVariant::kFull, 3, 5);
+  TrainOptions cosine = constant;
+  cosine.lr_schedule = LearningRateSchedule::kCosine;
+  PreconditionModel a, b;
+  const TrainResult ra = train_model(set, set, constant, &a);
+  const TrainResult rb = train_model(set, set, cosine, &b);
+  ASSERT_TRUE(ra.ok() && rb.ok()) << ra.message << rb.message;
+  EXPECT_EQ(ra.epochs[0].train_loss, rb.epochs[0].train_loss);
+  EXPECT_NE(ra.epochs[2].train_loss, rb.epochs[2].train_loss);
+}
+
 TEST(PreconditionTraining, BatchedAndOneByOneScoresAgree) {
   const TrainingSet set = testing::synthetic_set(2, 12, 2);
   PreconditionModel model;
