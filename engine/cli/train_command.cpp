@@ -59,8 +59,8 @@ class TrainCommand : public Command {
     Progress progress(common.quiet);
     for (const std::string& d : dirs_) data_ += (data_.empty() ? "" : " ") + d;
     options_.variant = *parse_variant(variant_);
-    options_.lr_schedule = schedule_ == "cosine" ? LearningRateSchedule::kCosine
-                                                 : LearningRateSchedule::kConstant;
+    options_.lr_schedule =
+        schedule_ == "cosine" ? LearningRateSchedule::kCosine : LearningRateSchedule::kConstant;
     options_.seed = common.seed;
     if (loss_png_.empty()) {
       std::string base = out_;

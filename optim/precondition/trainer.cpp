@@ -240,8 +240,7 @@ TrainResult train_model(const TrainingSet& train, const TrainingSet& validation,
     std::iota(order.begin(), order.end(), size_t{0});
     std::shuffle(order.begin(), order.end(), rng);
     for (auto& group : adam.param_groups())
-      static_cast<torch::optim::AdamOptions&>(group.options())
-          .lr(epoch_learning_rate(opt, epoch));
+      static_cast<torch::optim::AdamOptions&>(group.options()).lr(epoch_learning_rate(opt, epoch));
     impl->net->train();
     Totals t;
     for (size_t begin = 0; begin < order.size(); begin += opt.batch_size) {

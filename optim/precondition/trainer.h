@@ -26,7 +26,7 @@ struct TrainOptions {
   double weight_decay = 0.0;
   LearningRateSchedule lr_schedule = LearningRateSchedule::kConstant;
   double final_lr_fraction = 0.02;  // cosine: the last epoch's rate over learning_rate
-  double dyn_weight = 1.0;  // weight of the ADD loss (in units of 0.1 m) against the BCE
+  double dyn_weight = 1.0;          // weight of the ADD loss (in units of 0.1 m) against the BCE
   uint64_t seed = 0;
   // 1: measured under the shared load here, 2 threads trained 4.6x slower (OpenMP spinning
   // against other processes); see docs/learning.md.
