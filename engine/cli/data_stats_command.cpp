@@ -6,6 +6,7 @@
 
 #include "engine/cli/command.h"
 #include "engine/cli/output.h"
+#include "engine/cli/shard_reading.h"
 #include "engine/data/data_stats.h"
 #include "geometry/input_error.h"
 
@@ -22,23 +23,8 @@ class DataStatsCommand : public Command {
 
   int run(const CommonOptions& common) override {
     Progress progress(common.quiet);
-    const std::vector<std::string> files = dataset_shard_files(dir_);
-    if (files.empty())
-      throw InputError(dir_, 0, 0, "dir", "no shard files (shard-IIIII-of-KKKKK.h5)");
     DataStatsBuilder builder;
-    for (size_t i = 0; i < files.size(); ++i) {
-      Dataset d;
-      const DatasetStatus st = read_dataset(files[i], &d, {.clouds = false});
-      if (!st.ok) {
-        const std::string prefix = files[i] + ": ";
-        const bool named = st.message.rfind(prefix, 0) == 0;
-        throw InputError(files[i], 0, 0, "shard",
-                         named ? st.message.substr(prefix.size()) : st.message);
-      }
-      builder.add(d);
-      progress.step(i + 1, files.size(), "shards read");
-    }
-    progress.done();
+    for_each_shard(dir_, progress, [&](const std::string&, const Dataset& d) { builder.add(d); });
     const DataStats stats = builder.finish();
     std::fputs(data_stats_table(stats).c_str(), stdout);
     if (!png_.empty()) {

@@ -91,6 +91,16 @@ class GenDataCommand : public Command {
         ->check(CLI::Range(0u, 64u));
     app.add_flag("--goal-steps-only", o_.goal_steps_only,
                  "Execute only the HFVC parameters of those steps (needs --goal-steps)");
+    app.add_option("--repeats", o_.repeats,
+                   "Run every sampled parameter this many more times from jittered starts and "
+                   "store those labels too (label repeatability, docs/data.md; default 0)")
+        ->check(CLI::Range(0u, 64u));
+    app.add_option("--repeat-jitter-position", o_.repeat_jitter_position,
+                   "Sigma of the repeats' start offset per floor axis (m)")
+        ->check(CLI::Range(0.0, 0.05));
+    app.add_option("--repeat-jitter-deg", o_.repeat_jitter_rotation_deg,
+                   "Sigma of the repeats' start turn about the vertical (deg)")
+        ->check(CLI::Range(0.0, 30.0));
     app.add_option("--noise", o_.depth_noise, "Depth noise sigma of the cameras (m)")
         ->check(CLI::Range(0.0, 0.05));
     app.add_option("--object-points", o_.object_points, "Object points stored per scene")
@@ -288,6 +298,13 @@ class GenDataCommand : public Command {
       if (o_.goal_steps > 0)
         j.argv.insert(j.argv.end(), {"--goal-steps", std::to_string(o_.goal_steps)});
       if (o_.goal_steps_only) j.argv.push_back("--goal-steps-only");
+      if (o_.repeats > 0) {
+        j.argv.insert(j.argv.end(), {"--repeats", std::to_string(o_.repeats)});
+        std::snprintf(buf, sizeof buf, "%.17g", o_.repeat_jitter_position);
+        j.argv.insert(j.argv.end(), {"--repeat-jitter-position", buf});
+        std::snprintf(buf, sizeof buf, "%.17g", o_.repeat_jitter_rotation_deg);
+        j.argv.insert(j.argv.end(), {"--repeat-jitter-deg", buf});
+      }
       auto join = [](const std::vector<std::string>& v) {
         std::string s;
         for (const auto& x : v) s += (s.empty() ? "" : ",") + x;

@@ -11,6 +11,7 @@
 // shard's file depends only on the options (write_dataset stores no timestamps).
 #include <cstdint>
 #include <functional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,16 @@ struct GenDataOptions {
   // Draw the executions from those steps' HFVC parameters only (a held-out set that measures
   // the model on the planner's own questions).
   bool goal_steps_only = false;
+  // How repeatable a label is (docs/data.md, "Label repeatability"): every sampled parameter is
+  // executed `repeats` more times, each from the start with the true object moved by a random
+  // planar offset and turn about world z (normal, these sigmas, redrawn until the placement is
+  // valid: an object at a wall cannot be inside it) and with its own skill noise seed; the robot
+  // aims at the same world contact point and subgoal, as it would with a perception error of that
+  // size. Their labels are stored beside the first (ExecutionRecord::repeat_labels), which is
+  // unchanged. 0 = none: the data are as without the option.
+  uint32_t repeats = 0;
+  double repeat_jitter_position = 0.0005;   // m, sigma per floor axis
+  double repeat_jitter_rotation_deg = 0.5;  // deg, sigma of the turn
   SceneSamplerOptions sampler;
 };
 
@@ -87,6 +98,10 @@ struct SceneTiming {
   double render_s = 0, perceive_s = 0, parameters_s = 0, execute_s = 0;
   int executions = 0;
 };
+
+// The true start of one repeat (GenDataOptions::repeats): scene.pose moved by the repeat jitter,
+// redrawn until the object is inside the shelf's free space; unmoved after 100 refusals.
+Pose jittered_start(const SampledScene& scene, const GenDataOptions& options, std::mt19937_64& rng);
 
 // One scene: its record and the executions tried from it (ExecutionRecord::scene = `row`).
 // `executed` (may be empty) is called after each execution, for progress reports.

@@ -116,7 +116,49 @@ bool is_goal_step(const SkillParameter& p) {
   return p.kind == SkillKind::kHfvc && p.label.find(" extra") != std::string::npos;
 }
 
+Outcome execute(World& world, const SkillParameter& run, const SkillOptions& skill,
+                const PickPlaceOptions& pp) {
+  return run.kind == SkillKind::kHfvc ? execute_hfvc(world, run.hfvc, skill)
+                                      : execute_pick_place(world, run.pick_place, skill, pp);
+}
+
+// GenDataOptions::repeats labels of `p` (aimed from the perceived pose as the first run was),
+// from its own random stream so the first runs' draws are what they are without repeats.
+std::vector<uint8_t> repeat_labels(const GenDataOptions& o, const SampledScene& scene,
+                                   const WorldSpec& spec, const Pose& perceived,
+                                   const SkillParameter& p, SkillOptions skill,
+                                   const PickPlaceOptions& pp, uint64_t seed) {
+  std::vector<uint8_t> labels;
+  std::mt19937_64 rng(seed);
+  for (uint32_t r = 0; r < o.repeats; ++r) {
+    WorldSpec moved = spec;
+    moved.object_pose = jittered_start(scene, o, rng);
+    skill.noise_seed = rng();
+    World world(moved);
+    labels.push_back(execute(world, rebase_parameter(p, perceived, moved.object_pose), skill, pp)
+                         .preconditions_satisfied);
+  }
+  return labels;
+}
+
 }  // namespace
+
+// A near-wall object is 0.5-1.5 mm from its wall, so about half the draws towards it are refused:
+// the offsets are those of a normal distribution conditioned on a valid placement.
+Pose jittered_start(const SampledScene& scene, const GenDataOptions& o, std::mt19937_64& rng) {
+  std::normal_distribution<double> dp(0, o.repeat_jitter_position),
+      dr(0, o.repeat_jitter_rotation_deg * M_PI / 180);
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    Pose p = scene.pose;
+    p.translation().x() += dp(rng);
+    p.translation().y() += dp(rng);
+    // About the object's own vertical line, so the turn does not swing it across the floor.
+    p.linear() = Eigen::AngleAxisd(dr(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                 scene.pose.linear();
+    if (placement_violation(scene.shelf, scene.object.primitive, p).empty()) return p;
+  }
+  return scene.pose;
+}
 
 void generate_scene(const GenDataOptions& o, uint64_t scene_index, uint32_t row, SceneRecord* s,
                     std::vector<ExecutionRecord>* executions, SceneTiming* timing,
@@ -219,12 +261,14 @@ void generate_scene(const GenDataOptions& o, uint64_t scene_index, uint32_t row,
     const SkillParameter run = rebase_parameter(p, perceived.pose, scene.pose);
     world.restore(start);
     skill.noise_seed = erng();
-    const Outcome out = p.kind == SkillKind::kHfvc
-                            ? execute_hfvc(world, run.hfvc, skill)
-                            : execute_pick_place(world, run.pick_place, skill, pp);
+    const Outcome out = execute(world, run, skill, pp);
     const int index = static_cast<int>(
         p.kind == SkillKind::kHfvc ? k : k - hfvc_count);  // within its skill's list
     executions->push_back(execution_record(p, out, offset, row, index));
+    if (o.repeats > 0)
+      executions->back().repeat_labels =
+          repeat_labels(o, scene, spec, perceived.pose, p, skill, pp,
+                        execution_seed ^ 0xd1b54a32d192ed03ull ^ (uint64_t{k} << 20));
     if (executed) executed();
   }
   t.execute_s = now_s() - t0;

@@ -9,29 +9,34 @@ namespace shelfplan {
 
 std::string generator_json(const GenDataOptions& o) {
   const SceneSamplerOptions& s = o.sampler;
-  const nlohmann::json j = {{"generator", "shelfplan gen-data"},
-                            {"behaviour", kGenDataBehaviour},
-                            {"scenes", o.scenes},
-                            {"seed", o.seed},
-                            {"per_scene", o.per_scene},
-                            {"shard_count", o.shard_count},
-                            {"pick_place_fraction", o.pick_place_fraction},
-                            {"depth_noise", o.depth_noise},
-                            {"object_points", o.object_points},
-                            {"environment_points", o.environment_points},
-                            {"hfvc_solver", o.hfvc_solver},
-                            {"goal_steps", o.goal_steps},
-                            {"goal_steps_only", o.goal_steps_only},
-                            {"sampler",
-                             {{"shelf_types", s.shelf_types},
-                              {"objects", s.objects},
-                              {"scale", {s.scale_lo, s.scale_hi}},
-                              {"near_wall_probability", s.near_wall_probability},
-                              {"axis_aligned_probability", s.axis_aligned_probability},
-                              {"wall_gap", {s.wall_gap_lo, s.wall_gap_hi}},
-                              {"middle_clearance", s.middle_clearance},
-                              {"near_wall_distance", s.near_wall_distance},
-                              {"shelf_friction", s.shelf_friction}}}};
+  nlohmann::json j = {{"generator", "shelfplan gen-data"},
+                      {"behaviour", kGenDataBehaviour},
+                      {"scenes", o.scenes},
+                      {"seed", o.seed},
+                      {"per_scene", o.per_scene},
+                      {"shard_count", o.shard_count},
+                      {"pick_place_fraction", o.pick_place_fraction},
+                      {"depth_noise", o.depth_noise},
+                      {"object_points", o.object_points},
+                      {"environment_points", o.environment_points},
+                      {"hfvc_solver", o.hfvc_solver},
+                      {"goal_steps", o.goal_steps},
+                      {"goal_steps_only", o.goal_steps_only},
+                      {"sampler",
+                       {{"shelf_types", s.shelf_types},
+                        {"objects", s.objects},
+                        {"scale", {s.scale_lo, s.scale_hi}},
+                        {"near_wall_probability", s.near_wall_probability},
+                        {"axis_aligned_probability", s.axis_aligned_probability},
+                        {"wall_gap", {s.wall_gap_lo, s.wall_gap_hi}},
+                        {"middle_clearance", s.middle_clearance},
+                        {"near_wall_distance", s.near_wall_distance},
+                        {"shelf_friction", s.shelf_friction}}}};
+  // Only when used, so that runs without repeats keep the identity they always had.
+  if (o.repeats > 0)
+    j["repeats"] = {{"count", o.repeats},
+                    {"jitter_position", o.repeat_jitter_position},
+                    {"jitter_rotation_deg", o.repeat_jitter_rotation_deg}};
   return j.dump();  // keys sorted: deterministic text
 }
 

@@ -102,6 +102,10 @@ struct ExecutionRecord {
   double add_to_subgoal = 0, add_start_to_subgoal = 0;  // m
   double up_axis_angle = 0;                             // rad
   double sim_time_s = 0;                                // simulated seconds
+  // gen-data --repeats: preconditions_satisfied of the same parameter run again from jittered
+  // starts (engine/data/gen_data.h GenDataOptions::repeats). Empty without; the same length
+  // for every execution of a file.
+  std::vector<uint8_t> repeat_labels;
 };
 
 struct Dataset {

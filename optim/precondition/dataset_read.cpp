@@ -166,6 +166,21 @@ void read_scenes(const H5::H5File& file, size_t n, bool clouds, std::vector<Scen
   }
 }
 
+// The optional n x R column of gen-data --repeats (empty vectors without it).
+void read_repeat_labels(const H5::Group& g, size_t n, std::vector<ExecutionRecord>* out) {
+  if (!g.nameExists("repeat_labels")) return;
+  const H5::DataSpace space = g.openDataSet("repeat_labels").getSpace();
+  hsize_t dims[2] = {0, 0};
+  if (space.getSimpleExtentNdims() != 2)
+    throw FormatError("executions/repeat_labels: expected a 2-D column (executions x repeats)");
+  space.getSimpleExtentDims(dims);
+  const size_t r = dims[1];
+  if (r == 0) throw FormatError("executions/repeat_labels: 0 repeats");
+  const auto labels = h5::read_column<uint8_t>(g, "repeat_labels", r, n);
+  for (size_t i = 0; i < n; ++i)
+    (*out)[i].repeat_labels.assign(labels.begin() + i * r, labels.begin() + (i + 1) * r);
+}
+
 void read_executions(const H5::H5File& file, size_t n, size_t scenes,
                      std::vector<ExecutionRecord>* out) {
   const H5::Group g = file.openGroup("executions");
@@ -226,6 +241,7 @@ void read_executions(const H5::H5File& file, size_t n, size_t scenes,
     e.up_axis_angle = up[i];
     e.sim_time_s = sim[i];
   }
+  read_repeat_labels(g, n, out);
 }
 
 template <typename F>

@@ -160,6 +160,20 @@ void write_clouds(H5::Group& root, const std::vector<SceneRecord>& scenes, const
   h5::write_column(cg, "intrinsics", intr, 4, o);
 }
 
+// Only a run with repeats has the column (n x R), so other files are as they always were.
+void write_repeat_labels(H5::Group& g, const Dataset& d, const ColumnOptions& o) {
+  if (d.executions.empty() || d.executions.front().repeat_labels.empty()) return;
+  const size_t r = d.executions.front().repeat_labels.size();
+  std::vector<uint8_t> labels;
+  for (const ExecutionRecord& e : d.executions) {
+    if (e.repeat_labels.size() != r)
+      throw h5::FormatError("executions/repeat_labels: " + std::to_string(e.repeat_labels.size()) +
+                            " repeats in one row, " + std::to_string(r) + " in the first");
+    labels.insert(labels.end(), e.repeat_labels.begin(), e.repeat_labels.end());
+  }
+  h5::write_column(g, "repeat_labels", labels, r, o);
+}
+
 void write_executions(H5::Group& root, const Dataset& d, const ColumnOptions& o) {
   H5::Group g = h5::create_group(root, "executions");
   std::vector<uint32_t> scene, faults;
@@ -222,6 +236,7 @@ void write_executions(H5::Group& root, const Dataset& d, const ColumnOptions& o)
   h5::write_column(g, "add_start_to_subgoal", add_start, 0, o);
   h5::write_column(g, "up_axis_angle", up, 0, o);
   h5::write_column(g, "sim_time_s", sim, 0, o);
+  write_repeat_labels(g, d, o);
 }
 
 bool fsync_path(const std::string& path, int flags) {

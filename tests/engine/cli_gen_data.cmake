@@ -2,7 +2,8 @@
 # byte-identical shards whether the shards run in parallel (--jobs 2) or one by one (--shard I/K,
 # as a job array runs them); an interrupted run leaves no shard file and the same command then
 # finishes it identically; merge-data accepts the complete run and rejects a truncated, a
-# duplicated and a foreign (other seed) shard with exit 2; data-stats plots figures 8 and 9.
+# duplicated and a foreign (other seed) shard with exit 2; data-stats plots figures 8 and 9;
+# label-noise refuses data without --repeats and reads a run with them.
 function(run code)
   execute_process(COMMAND ${EXE} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL ${code})
@@ -85,4 +86,17 @@ foreach(f fig8_success_add.png fig9_add_histograms.png)
     message(FATAL_ERROR "data-stats wrote no ${f}")
   endif()
 endforeach()
+
+# Repeats (label repeatability): a run without them is refused by label-noise (exit 2), and
+# resuming it with them is another run; a run with them is read back.
+run(2 label-noise ${W}/a --quiet)
+if(NOT last_err MATCHES "repeat_labels: no repeat labels")
+  message(FATAL_ERROR "label-noise accepted data without repeats:\n${last_err}")
+endif()
+run(2 gen-data --out ${W}/a ${RUN} --repeats 1)
+run(0 gen-data --out ${W}/r ${RUN} --repeats 1 --jobs 2)
+run(0 label-noise ${W}/r --quiet --json ${W}/r.json)
+if(NOT last_out MATCHES "each run 1 \\+ 1 times" OR NOT EXISTS ${W}/r.json)
+  message(FATAL_ERROR "label-noise did not read the repeats:\n${last_out}")
+endif()
 file(REMOVE_RECURSE ${W})

@@ -235,6 +235,38 @@ TEST(Dataset, EmptyDatasetRoundTrips) {
   fs::remove_all(dir);
 }
 
+// gen-data --repeats' labels: an n x R column, read back per execution; files without it read
+// as empty; rows of different lengths are refused when written, with nothing left behind.
+TEST(Dataset, RepeatLabelsRoundTripAndMustHaveOneLength) {
+  const fs::path dir = temp_dir("repeats");
+  const std::string path = (dir / "repeats.h5").string();
+  Dataset d = sample_dataset();
+  ASSERT_GE(d.executions.size(), 2u);
+  for (size_t i = 0; i < d.executions.size(); ++i)
+    d.executions[i].repeat_labels = {uint8_t(i % 2), 1, uint8_t((i + 1) % 2)};
+  ASSERT_TRUE(write_dataset(path, d).ok);
+  Dataset r;
+  DatasetStatus st = read_dataset(path, &r);
+  ASSERT_TRUE(st.ok) << st.message;
+  ASSERT_EQ(r.executions.size(), d.executions.size());
+  for (size_t i = 0; i < d.executions.size(); ++i)
+    EXPECT_EQ(r.executions[i].repeat_labels, d.executions[i].repeat_labels) << "row " << i;
+
+  const std::string plain = (dir / "plain.h5").string();
+  ASSERT_TRUE(write_dataset(plain, sample_dataset()).ok);
+  st = read_dataset(plain, &r);
+  ASSERT_TRUE(st.ok) << st.message;
+  for (const ExecutionRecord& e : r.executions) EXPECT_TRUE(e.repeat_labels.empty());
+
+  d.executions.back().repeat_labels.pop_back();
+  const std::string bad = (dir / "bad.h5").string();
+  st = write_dataset(bad, d);
+  EXPECT_FALSE(st.ok);
+  EXPECT_NE(st.message.find("repeat_labels"), std::string::npos) << st.message;
+  EXPECT_FALSE(fs::exists(bad));
+  fs::remove_all(dir);
+}
+
 // Every column's raw bytes, summed (H5Ovisit over the file).
 herr_t add_storage(hid_t obj, const char* name, const H5O_info_t* info, void* sums) {
   if (info->type != H5O_TYPE_DATASET) return 0;
