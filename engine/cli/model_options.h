@@ -21,6 +21,9 @@ inline void add_size_options(CLI::App& app, precondition::ModelSizes* s) {
   app.add_option("--head-width", s->head_width, "Head MLP width")->check(CLI::Range(2, 4096));
   app.add_option("--param-to-head", s->param_to_head,
                  "Also feed the parameter to the head MLP (1) or only to the object points (0)");
+  app.add_option("--joint-cloud", s->joint_cloud,
+                 "Group the object's points with the environment's in the object branch (1; full "
+                 "and no-params) or the object's alone (0, default)");
 }
 
 }  // namespace shelfplan::cli

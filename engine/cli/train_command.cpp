@@ -70,6 +70,8 @@ class TrainCommand : public Command {
     }
     if (const std::string bad = options_.sizes.validate(); !bad.empty())
       throw InputError("", 0, 0, "--sizes", bad);
+    if (const std::string bad = check_variant_sizes(options_.variant, options_.sizes); !bad.empty())
+      throw InputError("", 0, 0, "--joint-cloud", bad);
     TrainingSet all;
     progress.line("reading " + data_);
     const LoadSummary load = load_training_dirs(dirs_, &all);

@@ -77,6 +77,25 @@ EncodedCloud encode_cloud(const std::vector<Eigen::Vector3f>& points,
   return c;
 }
 
+// ModelSizes::joint_cloud: each set subsampled to its own count (so the object keeps its share
+// whatever the clouds' sizes), then grouped together.
+EncodedCloud encode_joint_cloud(const StateCloud& state, const Eigen::Vector3d& origin,
+                                const ModelSizes& sizes, std::mt19937_64& rng) {
+  std::vector<Eigen::Vector3f> points;
+  std::vector<SegmentLabel> segments;
+  for (int i : subsample(static_cast<int>(state.object_points.size()), sizes.object_points, rng)) {
+    points.push_back(state.object_points[i]);
+    segments.push_back(SegmentLabel::kObject);
+  }
+  for (int i : subsample(static_cast<int>(state.environment_points.size()),
+                         sizes.environment_points, rng)) {
+    points.push_back(state.environment_points[i]);
+    segments.push_back(state.environment_segments[i]);
+  }
+  return encode_cloud(points, &segments, origin, static_cast<int>(points.size()), sizes.centers,
+                      sizes.neighbours, rng);
+}
+
 }  // namespace
 
 std::vector<float> EncodedCloud::position() const {
@@ -105,8 +124,12 @@ EncodedState encode_state(const StateCloud& state, const ModelSizes& sizes, uint
   EncodedState e;
   e.object_pose = state.object_pose;
   const Eigen::Vector3d origin = state.object_pose.translation();
-  e.object = encode_cloud(state.object_points, nullptr, origin, sizes.object_points, sizes.centers,
-                          sizes.neighbours, rng);
+  if (sizes.joint_cloud) {
+    e.object = encode_joint_cloud(state, origin, sizes, rng);
+  } else {
+    e.object = encode_cloud(state.object_points, nullptr, origin, sizes.object_points,
+                            sizes.centers, sizes.neighbours, rng);
+  }
   e.environment = encode_cloud(state.environment_points, &state.environment_segments, origin,
                                sizes.environment_points, sizes.centers, sizes.neighbours, rng);
   return e;

@@ -41,7 +41,8 @@ nlohmann::json sizes_json(const ModelSizes& s) {
           {"center_width", s.center_width},
           {"global_width", s.global_width},
           {"head_width", s.head_width},
-          {"param_to_head", s.param_to_head}};
+          {"param_to_head", s.param_to_head},
+          {"joint_cloud", s.joint_cloud}};
 }
 
 ModelSizes sizes_from_json(const nlohmann::json& j) {
@@ -56,6 +57,7 @@ ModelSizes sizes_from_json(const nlohmann::json& j) {
   s.global_width = j.at("global_width").get<int>();
   s.head_width = j.at("head_width").get<int>();
   s.param_to_head = j.value("param_to_head", false);  // absent: a file from before the option
+  s.joint_cloud = j.value("joint_cloud", false);      // likewise
   return s;
 }
 
@@ -92,7 +94,8 @@ ModelResult parse_header(const std::string& path, const std::string& text, Model
     info->variant = *variant;
     field = "sizes";
     info->sizes = sizes_from_json(j.at("sizes"));
-    const std::string bad = info->sizes.validate();
+    std::string bad = info->sizes.validate();
+    if (bad.empty()) bad = check_variant_sizes(info->variant, info->sizes);
     if (!bad.empty()) return fail(ModelStatus::kIncompatible, path, "header field sizes: " + bad);
     field = "features";
     const auto& f = j.at("features");

@@ -37,6 +37,13 @@ std::string ModelSizes::validate() const {
   return "";
 }
 
+std::string check_variant_sizes(ModelVariant variant, const ModelSizes& sizes) {
+  if (sizes.joint_cloud && variant == ModelVariant::kDyn)
+    return "joint_cloud works with the full and no-params variants only (the dyn head's targets "
+           "are the object's points)";
+  return "";
+}
+
 const char* to_string(ModelStatus status) {
   switch (status) {
     case ModelStatus::kOk:

@@ -48,10 +48,20 @@ struct ModelSizes {
   // survive only as far as they change that maximum. Model files without the field predate it
   // and load as false.
   bool param_to_head = true;
+  // The object branch groups the object's points together with the environment's (its
+  // `object_points + environment_points`, FPS and kNN over both; the environment branch is
+  // unchanged), so a centre near the contact or a wall sees both sides of it, with the parameter
+  // on every point; the segment one-hot tells them apart. Without it the object branch never
+  // sees where the walls are except through the head. Full and no-params only (the dyn head's
+  // targets are the object's points). Files without the field load as false.
+  bool joint_cloud = false;
 
   bool operator==(const ModelSizes&) const = default;
   // Empty when valid, else what is wrong.
   std::string validate() const;
 };
+
+// Empty when the variant can use these sizes, else why not.
+std::string check_variant_sizes(ModelVariant variant, const ModelSizes& sizes);
 
 }  // namespace shelfplan::precondition

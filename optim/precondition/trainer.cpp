@@ -202,6 +202,8 @@ TrainResult train_model(const TrainingSet& train, const TrainingSet& validation,
     return result;
   };
   if (std::string m = opt.sizes.validate(); !m.empty()) return bad("sizes: " + m);
+  if (std::string m = check_variant_sizes(opt.variant, opt.sizes); !m.empty())
+    return bad("sizes: " + m);
   if (std::string m = check_set(train, "training"); !m.empty()) return bad(m);
   if (std::string m = check_set(validation, "validation"); !m.empty()) return bad(m);
   if (opt.epochs < 1 || opt.batch_size < 1) return bad("epochs and batch size must be >= 1");

@@ -128,6 +128,18 @@ TEST_F(ModelFileTest, WrongVariantOrSizesAreIncompatible) {
   // weights of this file do not fit.
   r = load_bytes(edit("\"param_to_head\":true", "\"param_to_hea_\":true"));
   EXPECT_EQ(r.status, ModelStatus::kIncompatible) << r.message;
+  // The joint cloud with the dyn head (whose targets are the object's points) is no model.
+  std::string joint_dyn = bytes;
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"\"variant\":\"full\"", "\"variant\":\"dyn\" "},
+        {"\"joint_cloud\":false", "\"joint_cloud\":true "}}) {
+    const size_t at = joint_dyn.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    joint_dyn.replace(at, from.size(), to);
+  }
+  r = load_bytes(reseal(joint_dyn));
+  EXPECT_EQ(r.status, ModelStatus::kIncompatible) << r.message;
+  EXPECT_NE(r.message.find("joint_cloud"), std::string::npos) << r.message;
 }
 
 // A model file written before ModelSizes::param_to_head existed has no such field: it loads

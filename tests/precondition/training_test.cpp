@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "optim/precondition/features.h"
 #include "optim/precondition/trainer.h"
 #include "tests/precondition/synthetic_set.h"
 #include "tests/scratch_path.h"
@@ -46,6 +47,42 @@ TEST(PreconditionTraining, TinyModelOverfitsTinySet) {
       if (e.scene == s) correct += (sr.p[k++] >= model.info().threshold) == e.label;
   }
   EXPECT_EQ(correct, set.examples.size());
+}
+
+// ModelSizes::joint_cloud: the object branch's cloud is the object's points and the
+// environment's, grouped together; the model learns the set and scores the same after a save,
+// batched or one by one.
+TEST(PreconditionTraining, JointCloudModelLearnsAndScoresConsistently) {
+  const TrainingSet set = testing::synthetic_set(4, 8, 1);
+  TrainOptions o = tiny_options(ModelVariant::kFull, 60, 3);
+  o.sizes.joint_cloud = true;
+  const EncodedState e = encode_state(set.scenes[1].state, o.sizes, 7);
+  ASSERT_EQ(e.object.points, o.sizes.object_points + o.sizes.environment_points);
+  int object_rows = 0;
+  const int columns = kPositionFeatures + kSegmentFeatures;
+  for (int i = 0; i < e.object.points; ++i)
+    object_rows += e.object.features[i * columns + kPositionFeatures +
+                                     static_cast<int>(SegmentLabel::kObject)] == 1.0f;
+  EXPECT_EQ(object_rows, o.sizes.object_points);
+  PreconditionModel model;
+  const TrainResult r = train_model(set, set, o, &model);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(r.epochs[r.best_epoch - 1].validation_accuracy, 1.0);
+  const std::string path = scratch_path("joint.spm");
+  ASSERT_TRUE(model.save(path).ok());
+  PreconditionModel loaded;
+  ASSERT_TRUE(loaded.load(path).ok());
+  EXPECT_TRUE(loaded.info().sizes.joint_cloud);
+  const auto params = params_of_scene(set, 1);
+  const ScoreResult all = loaded.score(set.scenes[1].state, params);
+  const ScoreResult before = model.score(set.scenes[1].state, params);
+  ASSERT_TRUE(all.ok() && before.ok());
+  EXPECT_EQ(all.p, before.p);
+  for (size_t i = 0; i < params.size(); ++i)
+    EXPECT_NEAR(loaded.score(set.scenes[1].state, {params[i]}).p.at(0), all.p[i], 1e-5);
+  std::filesystem::remove(path);
+  o.variant = ModelVariant::kDyn;
+  EXPECT_EQ(train_model(set, set, o, &model).status, TrainStatus::kBadInput);
 }
 
 TEST(PreconditionTraining, CosineScheduleFallsFromTheRateToItsFraction) {
