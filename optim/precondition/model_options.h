@@ -49,9 +49,10 @@ struct ModelSizes {
   // and load as false.
   bool param_to_head = true;
   // The object branch groups the object's points together with the environment's (its
-  // `object_points + environment_points`, FPS and kNN over both; the environment branch is
-  // unchanged), so a centre near the contact or a wall sees both sides of it, with the parameter
-  // on every point; the segment one-hot tells them apart. Without it the object branch never
+  // `object_points + environment_points`: centres farthest-point sampled on the object, their
+  // neighbours from both; the environment branch is unchanged), so a centre where the object
+  // meets the floor or a wall sees both sides of it, with the parameter on every point; the
+  // segment one-hot tells them apart. Without it the object branch never
   // sees where the walls are except through the head. Full and no-params only (the dyn head's
   // targets are the object's points). Files without the field load as false.
   bool joint_cloud = false;

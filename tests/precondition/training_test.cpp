@@ -64,6 +64,28 @@ TEST(PreconditionTraining, JointCloudModelLearnsAndScoresConsistently) {
     object_rows += e.object.features[i * columns + kPositionFeatures +
                                      static_cast<int>(SegmentLabel::kObject)] == 1.0f;
   EXPECT_EQ(object_rows, o.sizes.object_points);
+  // The centres are object points (the shelf would take most of them), and some groups reach
+  // the floor or the wall the box stands on or against.
+  int mixed_groups = 0;
+  const auto is_object = [&](int i) {
+    return e.object.features[i * columns + kPositionFeatures +
+                             static_cast<int>(SegmentLabel::kObject)] == 1.0f;
+  };
+  for (int m = 0; m < e.object.centers; ++m) {
+    bool centre_on_object = false, reaches_environment = false;
+    for (int i = 0; i < e.object.points; ++i) {
+      bool same = true;
+      for (int a = 0; a < 3; ++a)
+        same = same && e.object.features[i * columns + a] == e.object.center_position[3 * m + a];
+      centre_on_object = centre_on_object || (same && is_object(i));
+    }
+    for (int k = 0; k < e.object.neighbours; ++k)
+      reaches_environment =
+          reaches_environment || !is_object(e.object.neighbour[m * e.object.neighbours + k]);
+    EXPECT_TRUE(centre_on_object) << "centre " << m;
+    mixed_groups += reaches_environment;
+  }
+  EXPECT_GT(mixed_groups, 0);
   PreconditionModel model;
   const TrainResult r = train_model(set, set, o, &model);
   ASSERT_TRUE(r.ok()) << r.message;
