@@ -3,6 +3,7 @@
 // breakdowns of the reference's figures 10-11 (optim/precondition/evaluation.h).
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "engine/cli/command.h"
 #include "engine/cli/gnuplot.h"
@@ -46,6 +47,10 @@ class EvalModelCommand : public Command {
         app, "--png", png_dir_,
         "Write reliability.png, tpr_tnr.png, precision_recall.png, breakdown.png here");
     app.add_option("--threads", threads_, "Torch threads")->check(CLI::Range(1, 64));
+    app.add_option("--prevalence", prevalence_,
+                   "Also report the metrics reweighted to this share of positives, at the Bayes "
+                   "threshold for it (the reference's data: about 0.47)")
+        ->check(CLI::Range(0.01, 0.99));
   }
 
   int run(const CommonOptions& common) override {
@@ -67,8 +72,26 @@ class EvalModelCommand : public Command {
     if (!score_set(model, set, &scored, &message)) throw InputError(data_, 0, 0, "--data", message);
     const Evaluation e = evaluate(scored, model.info().threshold);
     print(e, model, load);
+    std::optional<ReweightedMetrics> rw;
+    if (prevalence_ > 0) {
+      if (e.overall.positives == 0 || e.overall.positives == e.overall.examples)
+        throw InputError(data_, 0, 0, "--prevalence", "needs positive and negative examples");
+      rw = reweighted_metrics(scored, prevalence_);
+      std::printf(
+          "\nreweighted to %.0f %% positives: threshold %.3f  accuracy %.1f %%  precision %.1f "
+          "%%  recall %.1f %%  tnr %.1f %%\n",
+          100 * rw->prevalence, rw->threshold, 100 * rw->accuracy, 100 * rw->precision,
+          100 * rw->recall, 100 * rw->tnr);
+    }
     if (!png_dir_.empty()) plots(e);
-    if (!common.json_path.empty()) write_json_file(common.json_path, to_json(e, model));
+    if (!common.json_path.empty()) {
+      nlohmann::json j = to_json(e, model);
+      if (rw)
+        j["reweighted"] = {{"prevalence", rw->prevalence}, {"threshold", rw->threshold},
+                           {"accuracy", rw->accuracy},     {"precision", rw->precision},
+                           {"recall", rw->recall},         {"tnr", rw->tnr}};
+      write_json_file(common.json_path, j);
+    }
     return kExitOk;
   }
 
@@ -202,6 +225,7 @@ class EvalModelCommand : public Command {
   std::vector<std::string> dirs_;
   std::string data_, model_ = default_model_path(), png_dir_;
   int threads_ = 1;
+  double prevalence_ = 0;  // --prevalence; 0: not asked
 };
 
 }  // namespace

@@ -30,6 +30,22 @@ BinaryMetrics binary_metrics(const std::vector<ScoredExample>& xs, double thresh
   return m;
 }
 
+ReweightedMetrics reweighted_metrics(const std::vector<ScoredExample>& xs, double prevalence) {
+  size_t positives = 0;
+  for (const ScoredExample& x : xs) positives += x.label;
+  const double rate = ratio(positives, xs.size());
+  const double w1 = prevalence / rate, w0 = (1 - prevalence) / (1 - rate);
+  ReweightedMetrics r;
+  r.prevalence = prevalence;
+  r.threshold = w0 / (w0 + w1);
+  const BinaryMetrics m = binary_metrics(xs, r.threshold);
+  r.recall = m.recall;
+  r.tnr = m.tnr;
+  r.precision = w1 * m.tp + w0 * m.fp > 0 ? w1 * m.tp / (w1 * m.tp + w0 * m.fp) : 0;
+  r.accuracy = prevalence * m.recall + (1 - prevalence) * m.tnr;
+  return r;
+}
+
 double expected_calibration_error(const std::vector<ScoredExample>& xs, int bins,
                                   std::vector<ReliabilityBin>* out) {
   std::vector<ReliabilityBin> b(bins);

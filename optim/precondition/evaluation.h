@@ -28,6 +28,18 @@ struct BinaryMetrics {
 };
 BinaryMetrics binary_metrics(const std::vector<ScoredExample>& xs, double threshold);
 
+// The metrics as they would read on data with `prevalence` positives instead of the sample's own
+// rate r (the reference's data had about 47 % satisfied, ours about 21 %, and precision moves
+// with the balance, recall and TNR do not): positives weigh prevalence / r, negatives
+// (1 - prevalence) / (1 - r), and the threshold is the Bayes rule's for the model's calibrated p
+// under that prior shift, p / (1 - p) >= w0 / w1, i.e. p >= w0 / (w0 + w1).
+struct ReweightedMetrics {
+  double prevalence = 0, threshold = 0;
+  double accuracy = 0, precision = 0, recall = 0, tnr = 0;
+};
+// Precondition: 0 < prevalence < 1 and `xs` has positives and negatives.
+ReweightedMetrics reweighted_metrics(const std::vector<ScoredExample>& xs, double prevalence);
+
 struct ReliabilityBin {
   double lo = 0, hi = 0, mean_p = 0, positive_rate = 0;
   size_t count = 0;
