@@ -20,15 +20,19 @@ std::vector<ScoredExample> examples(const std::vector<std::pair<double, bool>>& 
 
 // p:      0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05
 // label:   1   1   0   1   0   0   0   0
+std::vector<ScoredExample> hand_counted() {
+  return examples({{0.9, true},
+                   {0.8, true},
+                   {0.6, false},
+                   {0.4, true},
+                   {0.3, false},
+                   {0.2, false},
+                   {0.1, false},
+                   {0.05, false}});
+}
+
 TEST(PreconditionEvaluation, HandCountedMetricsCalibrationAndAuc) {
-  const auto xs = examples({{0.9, true},
-                            {0.8, true},
-                            {0.6, false},
-                            {0.4, true},
-                            {0.3, false},
-                            {0.2, false},
-                            {0.1, false},
-                            {0.05, false}});
+  const auto xs = hand_counted();
   const BinaryMetrics m = binary_metrics(xs, 0.5);
   EXPECT_EQ(m.tp, 2u);
   EXPECT_EQ(m.fp, 1u);
@@ -50,14 +54,7 @@ TEST(PreconditionEvaluation, HandCountedMetricsCalibrationAndAuc) {
 // Reweighted to the sample's own balance nothing changes but the threshold, which is 0.5;
 // reweighted to more positives the threshold falls and precision rises, as the counts say.
 TEST(PreconditionEvaluation, ReweightingToAnotherBalance) {
-  const auto xs = examples({{0.9, true},
-                            {0.8, true},
-                            {0.6, false},
-                            {0.4, true},
-                            {0.3, false},
-                            {0.2, false},
-                            {0.1, false},
-                            {0.05, false}});
+  const auto xs = hand_counted();
   const ReweightedMetrics same = reweighted_metrics(xs, 3.0 / 8);
   EXPECT_NEAR(same.threshold, 0.5, 1e-12);
   EXPECT_NEAR(same.precision, 2.0 / 3, 1e-12);
