@@ -40,7 +40,8 @@ class TrainCommand : public Command {
         ->check(CLI::Range(0.0, 1.0));
     app.add_option("--lr-schedule", schedule_,
                    "constant | cosine (from --lr down to --final-lr-fraction of it)")
-        ->check(CLI::IsMember({"constant", "cosine"}));
+        ->check(CLI::IsMember({to_string(LearningRateSchedule::kConstant),
+                               to_string(LearningRateSchedule::kCosine)}));
     app.add_option("--final-lr-fraction", options_.final_lr_fraction,
                    "cosine: the last epoch's learning rate over --lr")
         ->check(CLI::Range(1e-4, 1.0));
@@ -59,8 +60,7 @@ class TrainCommand : public Command {
     Progress progress(common.quiet);
     for (const std::string& d : dirs_) data_ += (data_.empty() ? "" : " ") + d;
     options_.variant = *parse_variant(variant_);
-    options_.lr_schedule =
-        schedule_ == "cosine" ? LearningRateSchedule::kCosine : LearningRateSchedule::kConstant;
+    options_.lr_schedule = *parse_lr_schedule(schedule_);  // CLI::IsMember checked the name
     options_.seed = common.seed;
     if (loss_png_.empty()) {
       std::string base = out_;

@@ -185,6 +185,16 @@ std::vector<double> raw_logits(const PreconditionModel& model, const TrainingSet
   return logits;
 }
 
+const char* to_string(LearningRateSchedule schedule) {
+  return schedule == LearningRateSchedule::kCosine ? "cosine" : "constant";
+}
+
+std::optional<LearningRateSchedule> parse_lr_schedule(const std::string& name) {
+  for (LearningRateSchedule s : {LearningRateSchedule::kConstant, LearningRateSchedule::kCosine})
+    if (name == to_string(s)) return s;
+  return std::nullopt;
+}
+
 double epoch_learning_rate(const TrainOptions& opt, int epoch) {
   if (opt.lr_schedule == LearningRateSchedule::kConstant || opt.epochs <= 1)
     return opt.learning_rate;

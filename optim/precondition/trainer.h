@@ -3,6 +3,7 @@
 // on positives), validation every epoch, the best epoch kept, then Platt calibration and the
 // decision threshold fitted on the validation set. No torch in this header.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,8 @@ enum class LearningRateSchedule {
   kConstant,  // learning_rate throughout
   kCosine,    // half a cosine from learning_rate (epoch 1) down to final_lr_fraction of it
 };
+const char* to_string(LearningRateSchedule schedule);  // "constant", "cosine"
+std::optional<LearningRateSchedule> parse_lr_schedule(const std::string& name);
 
 struct TrainOptions {
   ModelVariant variant = ModelVariant::kFull;

@@ -118,6 +118,9 @@ TEST(PreconditionTraining, CosineScheduleFallsFromTheRateToItsFraction) {
     EXPECT_LT(epoch_learning_rate(o, e), epoch_learning_rate(o, e - 1)) << "epoch " << e;
   o.lr_schedule = LearningRateSchedule::kConstant;
   EXPECT_DOUBLE_EQ(epoch_learning_rate(o, 11), o.learning_rate);
+  for (LearningRateSchedule s : {LearningRateSchedule::kConstant, LearningRateSchedule::kCosine})
+    EXPECT_EQ(parse_lr_schedule(to_string(s)), s);
+  EXPECT_FALSE(parse_lr_schedule("linear"));
 }
 
 TEST(PreconditionTraining, TheScheduleReachesTheOptimiser) {
