@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <map>
 
+#include "optim/precondition/evaluation.h"
+
 namespace shelfplan {
 
 bool LabelRepeatabilityBuilder::add(const Dataset& data, std::string* error) {
@@ -34,19 +36,15 @@ bool LabelRepeatabilityBuilder::add(const Dataset& data, std::string* error) {
 
 namespace {
 
-// P(q of a satisfied first run > q of an unsatisfied one), ties half: the Mann-Whitney
-// statistic over the R + 1 values q can take.
-double auc_of(const std::vector<bool>& first, const std::vector<int>& rs, int repeats) {
-  std::vector<double> pos(repeats + 1, 0), neg(repeats + 1, 0);
-  for (size_t i = 0; i < first.size(); ++i) (first[i] ? pos : neg)[rs[i]] += 1;
-  double np = 0, nn = 0, wins = 0, neg_below = 0;
-  for (int k = 0; k <= repeats; ++k) {
-    wins += pos[k] * (neg_below + 0.5 * neg[k]);
-    neg_below += neg[k];
-    np += pos[k];
-    nn += neg[k];
+// The oracle's q (share of the repeats satisfied) against the first label, as eval-model scores.
+std::vector<precondition::ScoredExample> oracle_scores(const std::vector<bool>& first,
+                                                       const std::vector<int>& rs, int repeats) {
+  std::vector<precondition::ScoredExample> xs(first.size());
+  for (size_t i = 0; i < first.size(); ++i) {
+    xs[i].p = static_cast<double>(rs[i]) / repeats;
+    xs[i].label = first[i];
   }
-  return np > 0 && nn > 0 ? wins / (np * nn) : 0;
+  return xs;
 }
 
 }  // namespace
@@ -74,19 +72,12 @@ RepeatabilitySegment repeatability_segment(const std::string& name, const std::v
   s.flip_given_satisfied = npos > 0 ? flips_pos / (npos * repeats) : 0;
   s.flip_given_unsatisfied = nneg > 0 ? flips_neg / (nneg * repeats) : 0;
   s.pq = s.executions ? pq / static_cast<double>(s.executions) : 0;
-  s.auc = auc_of(first, rs, repeats);
+  const auto xs = oracle_scores(first, rs, repeats);
+  s.auc = precondition::roc_auc(xs);
   for (int k = 1; k <= repeats; ++k) {
-    double tp = 0, fp = 0, tn = 0, fn = 0;
-    for (size_t i = 0; i < first.size(); ++i) {
-      const bool predicted = rs[i] >= k;
-      (predicted ? (first[i] ? tp : fp) : (first[i] ? fn : tn)) += 1;
-    }
-    OraclePoint o;
-    o.k = k;
-    o.precision = tp + fp > 0 ? tp / (tp + fp) : 0;
-    o.recall = tp + fn > 0 ? tp / (tp + fn) : 0;
-    o.accuracy = s.executions ? (tp + tn) / static_cast<double>(s.executions) : 0;
-    s.oracle.push_back(o);
+    // q >= k / R, with the threshold between two of q's values.
+    const precondition::BinaryMetrics b = precondition::binary_metrics(xs, (k - 0.5) / repeats);
+    s.oracle.push_back({k, b.precision, b.recall, b.accuracy});
   }
   return s;
 }

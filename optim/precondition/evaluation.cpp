@@ -78,15 +78,8 @@ std::vector<CurvePoint> threshold_curve(const std::vector<ScoredExample>& xs, in
   return c;
 }
 
-Evaluation evaluate(const std::vector<ScoredExample>& xs, double threshold) {
-  Evaluation e;
-  e.threshold = threshold;
-  e.overall = binary_metrics(xs, threshold);
-  e.ece = expected_calibration_error(xs, 10, &e.reliability);
-  e.curve = threshold_curve(xs);
-  for (const ScoredExample& x : xs) e.brier += (x.p - x.label) * (x.p - x.label);
-  e.brier /= std::max<size_t>(1, xs.size());
-  // AUC: probability that a random positive scores above a random negative (ties count half).
+double roc_auc(const std::vector<ScoredExample>& xs) {
+  // The probability that a random positive scores above a random negative (ties count half).
   std::vector<std::pair<double, bool>> s;
   for (const ScoredExample& x : xs) s.emplace_back(x.p, x.label);
   std::sort(s.begin(), s.end());
@@ -100,7 +93,18 @@ Evaluation evaluate(const std::vector<ScoredExample>& xs, double threshold) {
     i = j;
   }
   const double neg = double(s.size()) - pos;
-  e.auc = pos > 0 && neg > 0 ? (rank_sum - pos * (pos + 1) / 2) / (pos * neg) : 0;
+  return pos > 0 && neg > 0 ? (rank_sum - pos * (pos + 1) / 2) / (pos * neg) : 0;
+}
+
+Evaluation evaluate(const std::vector<ScoredExample>& xs, double threshold) {
+  Evaluation e;
+  e.threshold = threshold;
+  e.overall = binary_metrics(xs, threshold);
+  e.ece = expected_calibration_error(xs, 10, &e.reliability);
+  e.curve = threshold_curve(xs);
+  for (const ScoredExample& x : xs) e.brier += (x.p - x.label) * (x.p - x.label);
+  e.brier /= std::max<size_t>(1, xs.size());
+  e.auc = roc_auc(xs);
   std::map<std::string, std::vector<ScoredExample>> types, regions;
   double add_p = 0, add_s = 0;
   for (const ScoredExample& x : xs) {

@@ -40,6 +40,10 @@ struct ReweightedMetrics {
 // Precondition: 0 < prevalence < 1 and `xs` has positives and negatives.
 ReweightedMetrics reweighted_metrics(const std::vector<ScoredExample>& xs, double prevalence);
 
+// Area under the TPR-vs-FPR curve: the probability that a random positive scores above a random
+// negative, ties counting half (0 without both classes).
+double roc_auc(const std::vector<ScoredExample>& xs);
+
 struct ReliabilityBin {
   double lo = 0, hi = 0, mean_p = 0, positive_rate = 0;
   size_t count = 0;
