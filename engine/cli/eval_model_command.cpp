@@ -29,8 +29,8 @@ nlohmann::json metrics_json(const BinaryMetrics& m) {
           {"fn", m.fn}};
 }
 
-void print_row(const std::string& name, const BinaryMetrics& m) {
-  std::printf("  %-18s %7zu %6.1f %%  %6.1f %%  %6.1f %%  %6.1f %%  %6.1f %%\n", name.c_str(),
+void print_row(const std::string& name, const BinaryMetrics& m, int width = 18) {
+  std::printf("  %-*s %7zu %6.1f %%  %6.1f %%  %6.1f %%  %6.1f %%  %6.1f %%\n", width, name.c_str(),
               m.examples, 100.0 * m.positives / std::max<size_t>(1, m.examples), 100 * m.accuracy,
               100 * m.precision, 100 * m.recall, 100 * m.tnr);
 }
@@ -116,6 +116,11 @@ class EvalModelCommand : public Command {
                 "precision", "recall", "tnr");
     for (const auto& [k, v] : e.by_region) print_row(k, v);
     for (const auto& [k, v] : e.by_type) print_row(k, v);
+    if (!e.by_outcome.empty()) {
+      std::printf("\n  %-30s %7s %8s %9s %9s %9s %9s   (by how the run ended)\n", "outcome", "n",
+                  "pos", "accuracy", "precision", "recall", "tnr");
+      for (const auto& [k, v] : e.by_outcome) print_row(k, v, 30);
+    }
     std::printf("\n  reliability: p bin, examples, mean p, positive rate\n");
     for (const ReliabilityBin& b : e.reliability)
       if (b.count)
@@ -124,10 +129,11 @@ class EvalModelCommand : public Command {
   }
 
   nlohmann::json to_json(const Evaluation& e, const PreconditionModel& model) const {
-    nlohmann::json by_type, by_region, bins = nlohmann::json::array(),
-                                       curve = nlohmann::json::array();
+    nlohmann::json by_type, by_region, by_outcome, bins = nlohmann::json::array(),
+                                                   curve = nlohmann::json::array();
     for (const auto& [k, v] : e.by_type) by_type[k] = metrics_json(v);
     for (const auto& [k, v] : e.by_region) by_region[k] = metrics_json(v);
+    for (const auto& [k, v] : e.by_outcome) by_outcome[k] = metrics_json(v);
     for (const ReliabilityBin& b : e.reliability)
       bins.push_back({{"lo", b.lo},
                       {"hi", b.hi},
@@ -155,6 +161,7 @@ class EvalModelCommand : public Command {
                         {"auc", e.auc},
                         {"by_type", by_type},
                         {"by_region", by_region},
+                        {"by_outcome", by_outcome},
                         {"reliability", bins},
                         {"curve", curve}};
     if (e.add_examples)

@@ -105,15 +105,17 @@ Evaluation evaluate(const std::vector<ScoredExample>& xs, double threshold) {
   for (const ScoredExample& x : xs) e.brier += (x.p - x.label) * (x.p - x.label);
   e.brier /= std::max<size_t>(1, xs.size());
   e.auc = roc_auc(xs);
-  std::map<std::string, std::vector<ScoredExample>> types, regions;
+  std::map<std::string, std::vector<ScoredExample>> types, regions, outcomes;
   double add_p = 0, add_s = 0;
   for (const ScoredExample& x : xs) {
     types[x.type].push_back(x);
     regions[x.near_wall ? "near_wall" : "middle"].push_back(x);
+    if (!x.outcome.empty()) outcomes[x.outcome].push_back(x);
     if (x.add_predicted >= 0) add_p += x.add_predicted, add_s += x.add_subgoal, e.add_examples++;
   }
   for (const auto& [k, v] : types) e.by_type[k] = binary_metrics(v, threshold);
   for (const auto& [k, v] : regions) e.by_region[k] = binary_metrics(v, threshold);
+  for (const auto& [k, v] : outcomes) e.by_outcome[k] = binary_metrics(v, threshold);
   if (e.add_examples)
     e.add_predicted_m = add_p / e.add_examples, e.add_subgoal_m = add_s / e.add_examples;
   return e;
@@ -149,6 +151,7 @@ bool score_set(const PreconditionModel& model, const TrainingSet& set,
       x.label = ex.label;
       x.type = ex.type;
       x.near_wall = scene.near_wall;
+      x.outcome = ex.outcome;
       if (!r.reached.empty() && ex.label) {
         x.add_predicted = add_distance(r.reached[k], ex.reached, model_points);
         x.add_subgoal = add_distance(ex.param.subgoal, ex.reached, model_points);

@@ -18,6 +18,7 @@ struct ScoredExample {
   bool label = false;
   std::string type;
   bool near_wall = false;
+  std::string outcome;  // TrainingExample::outcome
   // dyn, positives only: ADD of the predicted reached pose and of the subgoal to the reached pose.
   double add_predicted = -1, add_subgoal = -1;
 };
@@ -66,6 +67,9 @@ struct Evaluation {
   std::vector<ReliabilityBin> reliability;
   std::vector<CurvePoint> curve;
   std::map<std::string, BinaryMetrics> by_type, by_region;  // region: near_wall / middle
+  // By how the execution ended: only `completed` has positives, so for the others the figure
+  // that matters is the TNR (1 - TNR = the share the model calls satisfied).
+  std::map<std::string, BinaryMetrics> by_outcome;
   // dyn only (positives): mean ADD in metres, and how many examples they average.
   double add_predicted_m = -1, add_subgoal_m = -1;
   size_t add_examples = 0;

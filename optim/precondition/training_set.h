@@ -28,6 +28,9 @@ struct TrainingExample {
   bool label = false;
   Pose reached = Pose::Identity();  // world
   std::string type;                 // D.2 type, analysis only
+  // How the execution ended, analysis only: completed, no_approach, no_contact, or
+  // "fault: <first fault>" (sim/outcome.h), so errors can be split by what the model missed.
+  std::string outcome;
 };
 
 struct TrainingSet {

@@ -20,6 +20,11 @@ std::vector<size_t> thin(std::vector<size_t> idx, int keep, std::mt19937_64& rng
   return idx;
 }
 
+// TrainingExample::outcome: the first fault names a faulted run whatever its status.
+std::string outcome_name(const ExecutionRecord& ex) {
+  return ex.faults.empty() ? ex.status : "fault: " + ex.faults.front();
+}
+
 }  // namespace
 
 void append_dataset(const Dataset& data, const std::string& source, const LoadOptions& options,
@@ -73,6 +78,7 @@ void append_dataset(const Dataset& data, const std::string& source, const LoadOp
               !(ex.add_start_to_subgoal > 0 && ex.add_to_subgoal > 0.5 * ex.add_start_to_subgoal);
     e.reached = ex.reached_pose;
     e.type = ex.type;
+    e.outcome = outcome_name(ex);
     out->examples.push_back(std::move(e));
     summary->hfvc_examples++;
   }

@@ -70,5 +70,35 @@ TEST(PreconditionEvaluation, ReweightingToAnotherBalance) {
   EXPECT_NEAR(half.accuracy, 0.9, 1e-12);
 }
 
+// The outcome table splits the examples by how their runs ended: here the completed ones keep
+// the positives, and the model's one false positive (p 0.6) is the no-approach run it missed.
+TEST(PreconditionEvaluation, BreakdownByOutcome) {
+  auto xs = hand_counted();
+  const char* outcomes[] = {"completed",
+                            "completed",
+                            "no_approach",
+                            "completed",
+                            "fault: robot_shelf_collision",
+                            "no_approach",
+                            "completed",
+                            "fault: robot_shelf_collision"};
+  for (size_t i = 0; i < xs.size(); ++i) xs[i].outcome = outcomes[i];
+  const Evaluation e = evaluate(xs, 0.5);
+  ASSERT_EQ(e.by_outcome.size(), 3u);
+  const BinaryMetrics& completed = e.by_outcome.at("completed");
+  EXPECT_EQ(completed.examples, 4u);
+  EXPECT_EQ(completed.positives, 3u);
+  EXPECT_EQ(completed.tp, 2u);
+  EXPECT_EQ(completed.fn, 1u);
+  EXPECT_EQ(completed.tn, 1u);
+  const BinaryMetrics& no_approach = e.by_outcome.at("no_approach");
+  EXPECT_EQ(no_approach.examples, 2u);
+  EXPECT_EQ(no_approach.fp, 1u);
+  EXPECT_DOUBLE_EQ(no_approach.tnr, 0.5);
+  EXPECT_DOUBLE_EQ(e.by_outcome.at("fault: robot_shelf_collision").tnr, 1.0);
+  // Examples without an outcome (tests building sets by hand) add no row.
+  EXPECT_TRUE(evaluate(hand_counted(), 0.5).by_outcome.empty());
+}
+
 }  // namespace
 }  // namespace shelfplan::precondition

@@ -56,6 +56,9 @@ Dataset two_scenes() {
   // A success that did not get half way (3 cm left of 4 cm): a failure by DESIGN.md's rule.
   d.executions[4].add_start_to_subgoal = 0.04;
   d.executions[4].add_to_subgoal = 0.03;
+  // A faulted run: its outcome is named by the first fault, whatever its status says.
+  d.executions[1].status = "fault";
+  d.executions[1].faults = {"robot_shelf_collision", "joint_limit"};
   return d;
 }
 
@@ -83,6 +86,9 @@ TEST(TrainingSet, LoadsHfvcExamplesOfPerceivedScenesThroughTheReader) {
   EXPECT_FALSE(set.examples[1].label);
   EXPECT_FALSE(set.examples[2].label);  // relabelled by the half-way rule
   EXPECT_EQ(set.examples[0].type, "front_push");
+  EXPECT_EQ(set.examples[0].outcome, "completed");
+  EXPECT_EQ(set.examples[1].outcome, "fault: robot_shelf_collision");
+  EXPECT_EQ(set.examples[2].outcome, "completed");
   EXPECT_NEAR(set.examples[0].reached.translation().x(), 0.14, 1e-12);
   fs::remove_all(dir);
 }
