@@ -14,6 +14,7 @@ namespace shelfplan {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr const char* kPerceivedAtGoal = "the perceived object passes the goal test";
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -160,7 +161,7 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
     if (options.avoid_failed_attempts) problem.tried_at_start = tried.at_current_pose();
     if (options.remember_cost_to_go) problem.visited = &visited;
     if (problem.goal.reached(seen.state.pose)) {
-      result.message = "the perceived object passes the goal test";
+      result.message = kPerceivedAtGoal;
       break;
     }
     po.seed = planning_seed(options.seed, round);
@@ -234,6 +235,16 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
   result.final_error = truth_goal.error(result.final_pose);
   result.success = truth_goal.reached(result.final_pose);
   result.status = result.success ? SolveStatus::kSolved : SolveStatus::kNotSolved;
+  // The loop stops on what perception says; the verdict is the true pose's, so say when the
+  // two differ (a last allowed action that reached the goal, a perceived pose that passes
+  // where the true one does not).
+  const bool stopped_at_goal = result.message == kPerceivedAtGoal;
+  if (result.success && !stopped_at_goal)
+    result.message += "; the object ends within the goal tolerance";
+  if (!result.success && stopped_at_goal)
+    result.message +=
+        fmt("; the true pose does not (%.1f mm, %.1f deg)", 1e3 * result.final_error.position,
+            result.final_error.rotation * 180 / M_PI);
   result.total_time_s = seconds_since(t0);
   return result;
 }

@@ -27,6 +27,26 @@ TEST(SolveDemo, ReachesTheGoal) {
   EXPECT_LE(r.final_error.rotation, 10 * M_PI / 180);
   ASSERT_FALSE(r.plans.empty());
   EXPECT_LE(r.plans[0].expansions, 10);
+  EXPECT_NE(r.message.find("goal"), std::string::npos) << r.message;
+}
+
+// With the limit at the number of actions the demo needs, the loop stops on the limit before it
+// perceives again; the verdict is the true pose's, and the message says both.
+TEST(SolveDemo, ALastAllowedActionThatReachesTheGoalIsReportedAsSuch) {
+  const TaskProblem task = load_task_problem(SHELFPLAN_SOURCE_DIR "/problems/tasks/demo.yaml");
+  SolveOptions options;
+  options.method = "no-pc";
+  options.max_actions = 3;
+  options.seed = task.seed;
+  options.skill.hfvc.solver = task.solver;
+  const SolveResult first = solve_task(task, *make_skill_action_generator(task), options);
+  ASSERT_TRUE(first.success) << first.message;
+  options.max_actions = first.plan_length;
+  const SolveResult r = solve_task(task, *make_skill_action_generator(task), options);
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_EQ(r.plan_length, first.plan_length);
+  EXPECT_EQ(r.message, "action limit of " + std::to_string(first.plan_length) +
+                           " reached; the object ends within the goal tolerance");
 }
 
 // The real successor function's first HFVC actions, aimed at the goal (so the planner finds a
