@@ -53,6 +53,9 @@ class TrainCommand : public Command {
                     "Loss curve PNG (default: MODEL without .spm + _loss.png)");
     app.add_option("--max-examples", max_examples_,
                    "Use at most this many training examples (0 = all; for quick runs)");
+    app.add_option("--max-per-scene", max_per_scene_,
+                   "Use at most this many examples of each scene, chosen with --seed (0 = all)")
+        ->check(CLI::NonNegativeNumber);
     add_size_options(app, &options_.sizes);
   }
 
@@ -76,6 +79,7 @@ class TrainCommand : public Command {
     progress.line("reading " + data_);
     const LoadSummary load = load_training_dirs(dirs_, &all);
     if (!load.ok) throw InputError(data_, 0, 0, "--data", load.message);
+    cap_examples_per_scene(&all, max_per_scene_, common.seed);
     if (max_examples_ > 0 && all.examples.size() > max_examples_)
       all.examples.resize(max_examples_);
     TrainingSet train, validation;
@@ -191,6 +195,7 @@ class TrainCommand : public Command {
   std::string data_, out_, variant_ = "full", loss_png_, schedule_ = "constant";
   double held_out_ = 0.1;
   size_t max_examples_ = 0;
+  int max_per_scene_ = 0;
   TrainOptions options_;
 };
 

@@ -3,12 +3,29 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <random>
 
 namespace shelfplan::precondition {
 
 size_t TrainingSet::positives() const {
   return static_cast<size_t>(std::count_if(examples.begin(), examples.end(),
                                            [](const TrainingExample& e) { return e.label; }));
+}
+
+void cap_examples_per_scene(TrainingSet* set, int k, uint64_t seed) {
+  if (k <= 0) return;
+  std::vector<std::vector<size_t>> by_scene(set->scenes.size());
+  for (size_t i = 0; i < set->examples.size(); ++i) by_scene[set->examples[i].scene].push_back(i);
+  std::vector<bool> keep(set->examples.size(), false);
+  std::mt19937_64 rng(seed);
+  for (std::vector<size_t>& idx : by_scene) {
+    std::shuffle(idx.begin(), idx.end(), rng);
+    for (size_t j = 0; j < idx.size() && j < static_cast<size_t>(k); ++j) keep[idx[j]] = true;
+  }
+  std::vector<TrainingExample> kept;
+  for (size_t i = 0; i < set->examples.size(); ++i)
+    if (keep[i]) kept.push_back(std::move(set->examples[i]));
+  set->examples = std::move(kept);
 }
 
 namespace {

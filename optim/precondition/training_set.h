@@ -63,6 +63,11 @@ LoadSummary load_training_dir(const std::string& dir, TrainingSet* out,
 LoadSummary load_training_dirs(const std::vector<std::string>& dirs, TrainingSet* out,
                                const LoadOptions& options = {});
 
+// Keeps at most `k` examples of each scene (a seeded choice, the set's order kept): the same
+// number of executions spread over more scenes, to ask whether scenes or executions limit the
+// model (docs/learning.md). k <= 0 keeps all.
+void cap_examples_per_scene(TrainingSet* set, int k, uint64_t seed);
+
 // The reference's split: scenes whose object scale is nearest the ends of [0.6, 1.3] on some
 // axis go to `held_out` until it has about `fraction` of the examples; the rest train.
 void split_by_scale(const TrainingSet& all, double fraction, TrainingSet* train,

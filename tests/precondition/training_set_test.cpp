@@ -124,5 +124,39 @@ TEST(TrainingSet, ScaleSplitHoldsOutTheExtremeScales) {
   for (const TrainingExample& e : held.examples) EXPECT_LT(e.scene, held.scenes.size());
 }
 
+// The cap keeps k examples of every scene that has more, all of those that have fewer, in the
+// set's order, and the same seed picks the same ones.
+TEST(TrainingSet, CapPerSceneKeepsKOfEachSceneInOrder) {
+  TrainingSet all;
+  all.scenes.resize(3);
+  const int per_scene[] = {6, 2, 4};
+  for (uint32_t s = 0; s < 3; ++s)
+    for (int k = 0; k < per_scene[s]; ++k) {
+      TrainingExample e;
+      e.scene = s;
+      e.type = std::to_string(s) + "-" + std::to_string(k);
+      all.examples.push_back(e);
+    }
+  TrainingSet a = all, b = all, c = all;
+  cap_examples_per_scene(&a, 3, 7);
+  cap_examples_per_scene(&b, 3, 7);
+  cap_examples_per_scene(&c, 0, 7);
+  ASSERT_EQ(a.examples.size(), 3u + 2u + 3u);
+  EXPECT_EQ(c.examples.size(), all.examples.size());
+  int count[3] = {0, 0, 0};
+  for (size_t i = 0; i < a.examples.size(); ++i) {
+    ++count[a.examples[i].scene];
+    EXPECT_EQ(a.examples[i].type, b.examples[i].type);
+    if (i > 0) {  // order kept: scenes ascending, and within a scene the original order
+      const auto& p = a.examples[i - 1];
+      const auto& q = a.examples[i];
+      EXPECT_TRUE(p.scene < q.scene || (p.scene == q.scene && p.type < q.type));
+    }
+  }
+  EXPECT_EQ(count[0], 3);
+  EXPECT_EQ(count[1], 2);
+  EXPECT_EQ(count[2], 3);
+}
+
 }  // namespace
 }  // namespace shelfplan::precondition
