@@ -12,13 +12,19 @@
 namespace shelfplan {
 namespace {
 
-TEST(SolveDemo, ReachesTheGoal) {
-  const TaskProblem task = load_task_problem(SHELFPLAN_SOURCE_DIR "/problems/tasks/demo.yaml");
+// no-pc on the demo task with its seed and solver, at most `max_actions` actions.
+SolveOptions demo_options(const TaskProblem& task, int max_actions) {
   SolveOptions options;
   options.method = "no-pc";
-  options.max_actions = 3;
+  options.max_actions = max_actions;
   options.seed = task.seed;
   options.skill.hfvc.solver = task.solver;
+  return options;
+}
+
+TEST(SolveDemo, ReachesTheGoal) {
+  const TaskProblem task = load_task_problem(SHELFPLAN_SOURCE_DIR "/problems/tasks/demo.yaml");
+  const SolveOptions options = demo_options(task, 3);
   const SolveResult r = solve_task(task, *make_skill_action_generator(task), options);
   ASSERT_EQ(r.status, SolveStatus::kSolved) << r.message;
   EXPECT_TRUE(r.success);
@@ -34,11 +40,7 @@ TEST(SolveDemo, ReachesTheGoal) {
 // perceives again; the verdict is the true pose's, and the message says both.
 TEST(SolveDemo, ALastAllowedActionThatReachesTheGoalIsReportedAsSuch) {
   const TaskProblem task = load_task_problem(SHELFPLAN_SOURCE_DIR "/problems/tasks/demo.yaml");
-  SolveOptions options;
-  options.method = "no-pc";
-  options.max_actions = 3;
-  options.seed = task.seed;
-  options.skill.hfvc.solver = task.solver;
+  SolveOptions options = demo_options(task, 3);
   const SolveResult first = solve_task(task, *make_skill_action_generator(task), options);
   ASSERT_TRUE(first.success) << first.message;
   options.max_actions = first.plan_length;
