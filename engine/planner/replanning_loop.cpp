@@ -14,7 +14,6 @@ namespace shelfplan {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr const char* kPerceivedAtGoal = "the perceived object passes the goal test";
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -129,6 +128,7 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
   World world(task_world_spec(task));
   FailedAttempts tried;
   CostToGoMemory visited(task.object.primitive);
+  bool stopped_at_goal = false;  // the loop ended because perception saw the goal reached
   for (int round = 0;; ++round) {
     const Pose true_pose = world.object_pose();
     if (result.plan_length >= options.max_actions) {
@@ -161,7 +161,8 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
     if (options.avoid_failed_attempts) problem.tried_at_start = tried.at_current_pose();
     if (options.remember_cost_to_go) problem.visited = &visited;
     if (problem.goal.reached(seen.state.pose)) {
-      result.message = kPerceivedAtGoal;
+      result.message = "the perceived object passes the goal test";
+      stopped_at_goal = true;
       break;
     }
     po.seed = planning_seed(options.seed, round);
@@ -238,7 +239,6 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
   // The loop stops on what perception says; the verdict is the true pose's, so say when the
   // two differ (a last allowed action that reached the goal, a perceived pose that passes
   // where the true one does not).
-  const bool stopped_at_goal = result.message == kPerceivedAtGoal;
   if (result.success && !stopped_at_goal)
     result.message += "; the object ends within the goal tolerance";
   if (!result.success && stopped_at_goal)
