@@ -30,6 +30,25 @@ Eigen::VectorXd with_fingers(Eigen::VectorXd q, double per_finger) {
   return q;
 }
 
+// SkillOptions::teleport_carry: the arm jumps to the transfer's last waypoint (fingers as they
+// are) and the object with it, in the pose relative to the hand it has now, at rest; then the
+// arm settles there under the joint controller as at the end of a simulated transfer.
+bool teleport_carried(SkillRunner& run, const std::vector<Eigen::VectorXd>& transfer,
+                      double tcp_speed) {
+  if (transfer.empty()) return true;
+  World& world = run.world();
+  const Pose tcp_T_object = world.tcp_pose().inverse() * world.object_pose();
+  WorldState s = world.save();
+  s.q.head(panda::kArmDofs) = transfer.back().head(panda::kArmDofs);
+  s.qd.setZero();
+  s.object_pose =
+      world.model().link_pose(world.spec().robot_base, s.q, world.tcp_link()) * tcp_T_object;
+  s.object_linear_velocity.setZero();
+  s.object_angular_velocity.setZero();
+  world.restore(s);
+  return run.follow_waypoints({transfer.back(), transfer.back()}, tcp_speed);
+}
+
 }  // namespace
 
 double shelf_approach_cost(const Eigen::Vector3d& a) {
@@ -397,7 +416,9 @@ Outcome execute_pick_place(World& world, const PickPlaceParameter& p, const Skil
   run.set_phase("lift");
   if (!run.follow_waypoints(plan->lift, pp.carry_speed)) return done();
   run.set_phase("transfer");
-  if (!run.follow_waypoints(plan->transfer, pp.carry_speed)) return done();
+  const bool carried = o.teleport_carry ? teleport_carried(run, plan->transfer, pp.carry_speed)
+                                        : run.follow_waypoints(plan->transfer, pp.carry_speed);
+  if (!carried) return done();
   run.set_phase("lower");
   if (!run.follow_waypoints(plan->lower, pp.carry_speed)) return done();
 

@@ -34,6 +34,13 @@ struct SkillOptions {
   // meet dynamically go unseen. For what-if simulations (the est-primitive scorer), never for
   // labels or the executed actions, which keep the whole motion.
   bool teleport_transit = false;
+  // Pick-and-place only, what-ifs only like teleport_transit: skip simulating the transfer (the
+  // carry between the lift and the lower, 50-60 % of a pick-and-place's simulated time): arm and
+  // object are set at the transfer's end with the object where the hand held it after the lift,
+  // then held briefly. The grasp, the lift, the lower, the release and the retreat are
+  // simulated; a slip during the transfer itself goes unseen (the transfer is planned and
+  // collision-checked either way).
+  bool teleport_carry = false;
   // Pick-and-place grasps only: when the arm cannot reach that far back on the grasp's IK branch
   // (a hand tilted down into the middle of the shelf would fold the arm onto its base), the
   // line may start as close as this to the opening; the joint move to it is collision-checked

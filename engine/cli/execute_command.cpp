@@ -48,6 +48,9 @@ class ExecuteCommand : public Command {
     app.add_flag("--teleport-transit", teleport_,
                  "Set the arm at the end of its planned entry line instead of simulating the "
                  "move there (as the est-primitive scorer does)");
+    app.add_flag("--teleport-carry", teleport_carry_,
+                 "Pick-and-place: set arm and held object at the end of the transfer instead of "
+                 "simulating the carry (as the est-primitive scorer does)");
   }
 
   int run(const CommonOptions& common) override {
@@ -60,6 +63,7 @@ class ExecuteCommand : public Command {
     options.noise_seed = common.seed_given ? common.seed : task.seed;
     options.synthesis_period = period_;
     options.teleport_transit = teleport_;
+    options.teleport_carry = teleport_carry_;
     // --log records every step (the HFVC command and wrenches per step); frames need every 10th.
     options.log_period = !log_.empty() ? 1 : png_.empty() ? 0 : 10;
     World world(spec);
@@ -195,6 +199,7 @@ class ExecuteCommand : public Command {
   int index_ = 0, period_ = 1;
   double png_period_ = 0.05;
   bool teleport_ = false;
+  bool teleport_carry_ = false;
   double noise_p_ = 0, noise_r_ = 0;
 };
 

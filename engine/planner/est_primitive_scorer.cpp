@@ -13,11 +13,13 @@ namespace {
 
 class EstPrimitiveScorer : public Scorer {
  public:
-  // The free motion to the pre-contact pose is planned and checked but not simulated
-  // (SkillOptions::teleport_transit): it is most of an execution's time and says nothing about
-  // the contact, so more parameters fit in the planning budget.
+  // The free motion to the pre-contact pose and a pick-and-place's transfer are planned and
+  // checked but not simulated (SkillOptions::teleport_transit, teleport_carry): they are most of
+  // an execution's time and say little about the contact, so more parameters fit in the
+  // planning budget.
   explicit EstPrimitiveScorer(const ScorerConfig& config) : config_(config) {
     config_.skill.teleport_transit = true;
+    config_.skill.teleport_carry = true;
   }
   std::string name() const override { return "est-primitive"; }
   bool score_after_pruning() const override { return true; }

@@ -268,6 +268,34 @@ TEST(PickPlaceSkill, TeleportedTransitPlacesLikeTheDrivenOne) {
   EXPECT_LT(teleported.sim_time_s, driven.sim_time_s);
 }
 
+TEST(PickPlaceSkill, TeleportedCarryPlacesLikeTheDrivenOne) {
+  // est-primitive's what-if: transit and transfer teleported, the object carried in the hand
+  // pose it was lifted in; it must end where the fully driven run puts it, having moved.
+  World driven_world(middle_spec()), what_if_world(middle_spec());
+  PickPlaceParameter p;
+  p.label = "from-above";
+  p.placement =
+      placement_pose(driven_world.spec().object.primitive, Placement{{0.0, -0.15}, M_PI / 6, "z-"});
+  const Outcome driven = execute_pick_place(driven_world, p, SkillOptions{});
+  SkillOptions what_if;
+  what_if.teleport_transit = true;
+  what_if.teleport_carry = true;
+  const Outcome teleported = execute_pick_place(what_if_world, p, what_if);
+  ASSERT_EQ(teleported.status, ExecutionStatus::kCompleted) << teleported.message;
+  EXPECT_TRUE(teleported.faults.empty()) << teleported.message;
+  EXPECT_TRUE(teleported.preconditions_satisfied);
+  EXPECT_EQ(teleported.preconditions_satisfied, driven.preconditions_satisfied);
+  EXPECT_GT((teleported.reached_pose.translation() - teleported.start_pose.translation()).norm(),
+            0.15);
+  EXPECT_LT((teleported.reached_pose.translation() - driven.reached_pose.translation()).norm(),
+            0.005);
+  EXPECT_LT(
+      rotation_angle(teleported.reached_pose.linear().transpose() * driven.reached_pose.linear()),
+      2.0 * M_PI / 180);
+  // The transfer is most of the carry: at least a third of the simulated time goes.
+  EXPECT_LT(teleported.sim_time_s, 0.67 * driven.sim_time_s);
+}
+
 TEST(PickPlaceSkill, PicksACylinderAcrossItsDiameter) {
   // A tomato soup can standing in the middle; from the default base (it is lower than the box).
   WorldSpec spec = middle_spec();
