@@ -249,38 +249,19 @@ TEST(PickPlaceSkill, MovesAnObjectPlacedInTheMiddle) {
   EXPECT_TRUE(out.preconditions_satisfied);
 }
 
-TEST(PickPlaceSkill, TeleportedTransitPlacesLikeTheDrivenOne) {
-  World driven_world(middle_spec()), teleported_world(middle_spec());
+// The middle box placed 20 cm to the side from above, with `options`.
+Outcome place_from_above(const SkillOptions& options) {
+  World world(middle_spec());
   PickPlaceParameter p;
   p.label = "from-above";
   p.placement =
-      placement_pose(driven_world.spec().object.primitive, Placement{{0.0, -0.15}, M_PI / 6, "z-"});
-  const Outcome driven = execute_pick_place(driven_world, p, SkillOptions{});
-  SkillOptions teleport;
-  teleport.teleport_transit = true;
-  const Outcome teleported = execute_pick_place(teleported_world, p, teleport);
-  ASSERT_EQ(teleported.status, ExecutionStatus::kCompleted) << teleported.message;
-  EXPECT_TRUE(teleported.faults.empty()) << teleported.message;
-  EXPECT_TRUE(teleported.preconditions_satisfied);
-  EXPECT_EQ(teleported.preconditions_satisfied, driven.preconditions_satisfied);
-  EXPECT_LT((teleported.reached_pose.translation() - driven.reached_pose.translation()).norm(),
-            0.005);
-  EXPECT_LT(teleported.sim_time_s, driven.sim_time_s);
+      placement_pose(world.spec().object.primitive, Placement{{0.0, -0.15}, M_PI / 6, "z-"});
+  return execute_pick_place(world, p, options);
 }
 
-TEST(PickPlaceSkill, TeleportedCarryPlacesLikeTheDrivenOne) {
-  // est-primitive's what-if: transit and transfer teleported, the object carried in the hand
-  // pose it was lifted in; it must end where the fully driven run puts it, having moved.
-  World driven_world(middle_spec()), what_if_world(middle_spec());
-  PickPlaceParameter p;
-  p.label = "from-above";
-  p.placement =
-      placement_pose(driven_world.spec().object.primitive, Placement{{0.0, -0.15}, M_PI / 6, "z-"});
-  const Outcome driven = execute_pick_place(driven_world, p, SkillOptions{});
-  SkillOptions what_if;
-  what_if.teleport_transit = true;
-  what_if.teleport_carry = true;
-  const Outcome teleported = execute_pick_place(what_if_world, p, what_if);
+// A teleported what-if must end the placement as the fully driven run does, having moved the
+// box, in less simulated time.
+void expect_places_like_the_driven_one(const Outcome& teleported, const Outcome& driven) {
   ASSERT_EQ(teleported.status, ExecutionStatus::kCompleted) << teleported.message;
   EXPECT_TRUE(teleported.faults.empty()) << teleported.message;
   EXPECT_TRUE(teleported.preconditions_satisfied);
@@ -292,6 +273,24 @@ TEST(PickPlaceSkill, TeleportedCarryPlacesLikeTheDrivenOne) {
   EXPECT_LT(
       rotation_angle(teleported.reached_pose.linear().transpose() * driven.reached_pose.linear()),
       2.0 * M_PI / 180);
+  EXPECT_LT(teleported.sim_time_s, driven.sim_time_s);
+}
+
+TEST(PickPlaceSkill, TeleportedTransitPlacesLikeTheDrivenOne) {
+  SkillOptions teleport;
+  teleport.teleport_transit = true;
+  expect_places_like_the_driven_one(place_from_above(teleport), place_from_above({}));
+}
+
+TEST(PickPlaceSkill, TeleportedCarryPlacesLikeTheDrivenOne) {
+  // est-primitive's what-if: transit and transfer teleported, the object carried in the hand
+  // pose it was lifted in.
+  SkillOptions what_if;
+  what_if.teleport_transit = true;
+  what_if.teleport_carry = true;
+  const Outcome driven = place_from_above({});
+  const Outcome teleported = place_from_above(what_if);
+  expect_places_like_the_driven_one(teleported, driven);
   // The transfer is most of the carry: at least a third of the simulated time goes.
   EXPECT_LT(teleported.sim_time_s, 0.67 * driven.sim_time_s);
 }
