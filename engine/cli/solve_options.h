@@ -38,6 +38,8 @@ struct SolveRunOptions {
       PlannerOptions{}.commit_when_depth_limited;  // --stop-depth-limited sets false
   bool keep_unlikely_when_nothing_else =
       PlannerOptions{}.keep_unlikely_when_nothing_else;  // --stop-below-floor sets false
+  bool goal_successors_first =
+      PlannerOptions{}.goal_successors_first;  // --score-every-survivor sets false
 };
 
 inline void add_model_options(CLI::App& app, SolveRunOptions* o) {
@@ -85,6 +87,11 @@ inline void add_failure_cost_option(CLI::App& app, SolveRunOptions* o) {
   app.add_flag_callback(
       "--commit-depth-limited", [o] { o->commit_when_depth_limited = true; },
       "The default since 2026-12-24 (kept for older command lines)");
+  app.add_flag_callback(
+      "--score-every-survivor", [o] { o->goal_successors_first = false; },
+      "est-primitive: simulate every survivor of an expansion; by default those reaching the "
+      "goal go first and, when one of them is a successor, the rest are not simulated (the "
+      "search ends there either way)");
   app.add_option_function<std::vector<double>>(
          "--p-calibration",
          [o](const std::vector<double>& v) {
@@ -134,6 +141,7 @@ inline void apply_model_and_heuristic(const SolveRunOptions& o, SolveOptions* s)
   s->failure_penalty = o.failure_penalty;
   s->commit_when_depth_limited = o.commit_when_depth_limited;
   s->keep_unlikely_when_nothing_else = o.keep_unlikely_when_nothing_else;
+  s->goal_successors_first = o.goal_successors_first;
 }
 
 // The same options as `shelfplan solve` arguments (eval's workers).
@@ -158,6 +166,7 @@ inline std::vector<std::string> solve_arguments(const SolveRunOptions& o) {
     args.insert(args.end(), {"--failure-penalty", std::to_string(o.failure_penalty)});
   if (!o.commit_when_depth_limited) args.push_back("--stop-depth-limited");
   if (!o.keep_unlikely_when_nothing_else) args.push_back("--stop-below-floor");
+  if (!o.goal_successors_first) args.push_back("--score-every-survivor");
   if (!o.calibration.identity())
     args.insert(args.end(), {"--p-calibration", std::to_string(o.calibration.scale) + "," +
                                                     std::to_string(o.calibration.offset)});

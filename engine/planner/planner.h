@@ -78,6 +78,13 @@ struct PlannerOptions {
   // (FailureCost::kReference). Its scale against D (metres + 0.5 rad) decides how many likely
   // moves one unlikely action is worth.
   double failure_penalty = 1;
+  // Expensive scorers only (Scorer::score_after_pruning: est-primitive simulates every
+  // survivor): an expansion scores its survivors that reach the goal first, and when one of
+  // them is a successor (p >= the floor, not motionless) the search ends at this expansion
+  // (`found`) whatever the others would score, so they are not scored. The plan is the same;
+  // this call's RTA* values are then written from the goal successors alone. False: every
+  // survivor is scored, as before 2026-12-24.
+  bool goal_successors_first = true;
 };
 
 enum class PlanStatus {
@@ -109,7 +116,10 @@ struct PlanResult {
   long excluded = 0;    // start actions left out as already tried (PlanningProblem::tried_at_start)
   long motionless = 0;  // successors dropped because they leave the object where it is
   long unlikely = 0;    // successors dropped because p < PlannerOptions::min_probability
-  double best_p = 0;    // largest p among the root's successors
+  // Survivors left unscored because a successor at the goal ended the search first
+  // (PlannerOptions::goal_successors_first).
+  long unscored = 0;
+  double best_p = 0;  // largest p among the root's successors
   // The start's successors are all below PlannerOptions::min_probability and were kept anyway
   // (keep_unlikely_when_nothing_else).
   bool start_below_floor = false;

@@ -91,6 +91,7 @@ MethodSetup make_method_setup(const TaskProblem& task, const SolveOptions& optio
   s.planner_options.failure_penalty = options.failure_penalty;
   s.planner_options.commit_when_depth_limited = options.commit_when_depth_limited;
   s.planner_options.keep_unlikely_when_nothing_else = options.keep_unlikely_when_nothing_else;
+  s.planner_options.goal_successors_first = options.goal_successors_first;
   return s;
 }
 
@@ -192,6 +193,9 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
         std::to_string(plan.kept) + " kept" +
         (plan.excluded ? ", " + std::to_string(plan.excluded) + " already tried here" : "") +
         (plan.remembered ? ", " + std::to_string(plan.remembered) + " at states left before" : "") +
+        (plan.unscored
+             ? ", " + std::to_string(plan.unscored) + " not scored (a goal successor first)"
+             : "") +
         ", best p " + fmt("%.2f", plan.best_p) +
         (plan.start_below_floor ? " (all below the floor, kept)" : "") + ": " +
         to_string(plan.status) + " (" + plan.message + ")");

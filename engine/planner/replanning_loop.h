@@ -40,6 +40,7 @@ struct SolveOptions {
   bool commit_when_depth_limited = PlannerOptions{}.commit_when_depth_limited;
   // PlannerOptions::keep_unlikely_when_nothing_else
   bool keep_unlikely_when_nothing_else = PlannerOptions{}.keep_unlikely_when_nothing_else;
+  bool goal_successors_first = PlannerOptions{}.goal_successors_first;  // PlannerOptions'
   uint64_t seed = 0;
   bool record_logs = false;  // keep each execution's log (for --png)
   // Do not re-plan an action that was just executed from the same (perceived) pose without

@@ -142,6 +142,7 @@ class RtaStarPlanner : public Planner {
     if (actions.empty()) return {};
     std::vector<Action> kept;
     std::vector<double> p;
+    std::vector<Pose> poses;
     if (problem.scorer->score_after_pruning()) {
       for (size_t i : prune_per_subgoal(actions, {}, options.softmax_temperature, rng))
         kept.push_back(actions[i]);
@@ -149,7 +150,8 @@ class RtaStarPlanner : public Planner {
       std::stable_sort(kept.begin(), kept.end(), [&](const Action& a, const Action& b) {
         return problem.goal.distance(a.subgoal) < problem.goal.distance(b.subgoal);
       });
-      if (!score(problem, state, kept, &p, result, error)) return {};
+      if (!predict(problem, state, kept, &poses, error)) return {};
+      if (!score_goal_first(problem, options, state, &kept, &poses, &p, result, error)) return {};
     } else {
       std::vector<double> all;
       if (!score(problem, state, actions, &all, result, error)) return {};
@@ -157,16 +159,8 @@ class RtaStarPlanner : public Planner {
         kept.push_back(actions[i]);
         p.push_back(all[i]);
       }
+      if (!predict(problem, state, kept, &poses, error)) return {};
     }
-    const TransitionResult t = problem.transition->predict(state, kept);
-    if (!t.ok || t.poses.size() != kept.size()) {
-      *error = t.ok ? "transition model " + problem.transition->name() + " returned " +
-                          std::to_string(t.poses.size()) + " poses for " +
-                          std::to_string(kept.size()) + " actions"
-                    : t.message;
-      return {};
-    }
-    const std::vector<Pose>& poses = t.poses;
     const double parent_to_goal = problem.goal.distance(state.pose);
     // Topples still to do; not computed when the term is off (the reference's heuristic).
     const double c = options.stable_pose_penalty;
@@ -175,9 +169,7 @@ class RtaStarPlanner : public Planner {
     };
     const int parent_topples = topples(state.pose);
     std::vector<int> children;
-    auto motionless = [&](size_t i) {
-      return poses_within(state.pose, poses[i], options.min_motion, options.min_rotation);
-    };
+    auto motionless = [&](size_t i) { return is_motionless(options, state, poses[i]); };
     // The floor keeps hopeless actions out while there are others; at a start where it would
     // leave nothing, the run would end there, so the start keeps them after all (the option).
     double min_p = options.min_probability;
@@ -262,6 +254,67 @@ class RtaStarPlanner : public Planner {
     std::vector<std::pair<Pose, double>> out;
     for (size_t n = 1; n < nodes_.size(); ++n)
       if (v[n] < none) out.emplace_back(nodes_[n].state.pose, v[n]);
+    return out;
+  }
+
+  static bool is_motionless(const PlannerOptions& options, const PlanningState& state,
+                            const Pose& pose) {
+    return poses_within(state.pose, pose, options.min_motion, options.min_rotation);
+  }
+
+  static bool predict(const PlanningProblem& problem, const PlanningState& state,
+                      const std::vector<Action>& actions, std::vector<Pose>* poses,
+                      std::string* error) {
+    TransitionResult t = problem.transition->predict(state, actions);
+    if (!t.ok || t.poses.size() != actions.size()) {
+      *error = t.ok ? "transition model " + problem.transition->name() + " returned " +
+                          std::to_string(t.poses.size()) + " poses for " +
+                          std::to_string(actions.size()) + " actions"
+                    : t.message;
+      return false;
+    }
+    *poses = std::move(t.poses);
+    return true;
+  }
+
+  // PlannerOptions::goal_successors_first: the survivors whose predicted pose passes the goal
+  // test are scored first; when one of them becomes a successor the expansion ends the search
+  // (best_at_goal picks among those alone), so the others are dropped unscored. Otherwise the
+  // others are scored too and every survivor keeps its place.
+  static bool score_goal_first(const PlanningProblem& problem, const PlannerOptions& options,
+                               const PlanningState& state, std::vector<Action>* kept,
+                               std::vector<Pose>* poses, std::vector<double>* p, PlanResult* result,
+                               std::string* error) {
+    std::vector<size_t> at_goal, rest;
+    for (size_t i = 0; i < kept->size(); ++i) {
+      const Pose& pose = (*poses)[i];
+      const bool goal = problem.goal.reached(pose) && !is_motionless(options, state, pose);
+      (goal ? at_goal : rest).push_back(i);
+    }
+    if (!options.goal_successors_first || at_goal.empty() || rest.empty())
+      return score(problem, state, *kept, p, result, error);
+    std::vector<double> p_goal, p_rest;
+    if (!score(problem, state, subset(*kept, at_goal), &p_goal, result, error)) return false;
+    if (std::any_of(p_goal.begin(), p_goal.end(),
+                    [&](double v) { return v >= options.min_probability; })) {
+      *kept = subset(*kept, at_goal);
+      *poses = subset(*poses, at_goal);
+      *p = std::move(p_goal);
+      result->unscored += static_cast<long>(rest.size());
+      return true;
+    }
+    if (!score(problem, state, subset(*kept, rest), &p_rest, result, error)) return false;
+    p->assign(kept->size(), 0.0);
+    for (size_t k = 0; k < at_goal.size(); ++k) (*p)[at_goal[k]] = p_goal[k];
+    for (size_t k = 0; k < rest.size(); ++k) (*p)[rest[k]] = p_rest[k];
+    return true;
+  }
+
+  template <class T>
+  static std::vector<T> subset(const std::vector<T>& v, const std::vector<size_t>& indices) {
+    std::vector<T> out;
+    out.reserve(indices.size());
+    for (size_t i : indices) out.push_back(v[i]);
     return out;
   }
 

@@ -558,6 +558,70 @@ TEST(Planner, TimeBudgetIsRespected) {
   EXPECT_LT(wall, 1.0);
 }
 
+// The label scorer's p, as an expensive scorer would give them (scored after pruning, like
+// est-primitive), recording how many actions it was asked to score; "direct" gets `direct_p`.
+class ExpensiveLabelScorer : public Scorer {
+ public:
+  explicit ExpensiveLabelScorer(double direct_p) : direct_p_(direct_p) {}
+  std::string name() const override { return "expensive-label"; }
+  bool score_after_pruning() const override { return true; }
+  ScoreResult score(const PlanningState& state, const std::vector<Action>& actions) override {
+    ScoreResult r = LabelScorer().score(state, actions);
+    for (size_t i = 0; i < actions.size(); ++i) {
+      if (actions[i].label == "direct") r.p[i] = direct_p_;
+      ++scored;
+    }
+    return r;
+  }
+  long scored = 0;
+
+ private:
+  double direct_p_;
+};
+
+PlanResult plan_expensive(ExpensiveLabelScorer& scorer, bool goal_first) {
+  GridGenerator gen(0.05, 3, true);
+  Fixture f(gen, scorer, make_pose({0.12, -0.07, 0.05}));
+  PlannerOptions o;
+  o.goal_successors_first = goal_first;
+  return f.planner->plan(f.problem, o);
+}
+
+// An expensive scorer's survivors that reach the goal are scored first; when one is a
+// successor the search ends there, so the four grid moves are never scored, and the plan is
+// the one scoring everything gives.
+TEST(Planner, AGoalSuccessorEndsTheExpansionBeforeTheRestIsScored) {
+  ExpensiveLabelScorer all(0.8), goal_first(0.8);
+  const PlanResult every = plan_expensive(all, false);
+  const PlanResult r = plan_expensive(goal_first, true);
+  ASSERT_EQ(r.status, PlanStatus::kFound) << r.message;
+  ASSERT_EQ(every.status, PlanStatus::kFound) << every.message;
+  ASSERT_EQ(r.steps.size(), 1u);
+  EXPECT_EQ(r.steps[0].action.label, every.steps[0].action.label);
+  EXPECT_EQ(r.steps[0].action.label, "direct");
+  EXPECT_DOUBLE_EQ(r.steps[0].p, 0.8);
+  EXPECT_EQ(all.scored, 5);  // one survivor per subgoal: 4 grid moves + direct
+  EXPECT_EQ(goal_first.scored, 1);
+  EXPECT_EQ(r.unscored, 4);
+  EXPECT_EQ(every.unscored, 0);
+}
+
+// A goal survivor below the probability floor is no successor: the rest is scored after all
+// and the search goes on exactly as when everything is scored at once.
+TEST(Planner, AnUnlikelyGoalSurvivorLetsTheRestBeScored) {
+  ExpensiveLabelScorer all(0.01), goal_first(0.01);
+  const PlanResult every = plan_expensive(all, false);
+  const PlanResult r = plan_expensive(goal_first, true);
+  EXPECT_EQ(goal_first.scored, all.scored);
+  EXPECT_EQ(r.unscored, 0);
+  EXPECT_EQ(r.status, every.status);
+  EXPECT_EQ(r.expansions, every.expansions);
+  ASSERT_EQ(r.steps.size(), every.steps.size());
+  for (size_t i = 0; i < r.steps.size(); ++i)
+    EXPECT_EQ(r.steps[i].action.label, every.steps[i].action.label);
+  EXPECT_GT(r.unlikely, 0);  // the direct move, dropped at the floor
+}
+
 TEST(Planner, StartAtTheGoalNeedsNoAction) {
   GridGenerator gen(0.05, 1, false);
   LabelScorer scorer;
