@@ -97,6 +97,7 @@ class SolveCommand : public Command {
       j["stable_pose_penalty"] = options.stable_pose_penalty;
       j["commit_when_depth_limited"] = options.commit_when_depth_limited;
       j["keep_unlikely_when_nothing_else"] = options.keep_unlikely_when_nothing_else;
+      j["goal_successors_first"] = options.goal_successors_first;
       j["p_calibration"] = {options.calibration.scale, options.calibration.offset};
       j["failure_penalty"] = options.failure_penalty;
       write_json_file(common.json_path, j);

@@ -186,7 +186,8 @@ SolveResult solve_task(const TaskProblem& task, const ActionGenerator& generator
                   plan.time_s,
                   seen.errors.position_mm,
                   seen.errors.rotation_deg,
-                  plan.remembered};
+                  plan.remembered,
+                  plan.unscored};
     result.plans.push_back(pr);
     say(fmt("  plan      %.2f s, ", plan.time_s) + std::to_string(plan.expansions) +
         " nodes expanded, " + std::to_string(plan.generated) + " parameters, " +

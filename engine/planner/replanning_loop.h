@@ -82,6 +82,7 @@ struct PlanRecord {
   double best_p = 0, first_p = 0, time_s = 0;
   double perception_position_error_mm = 0, perception_rotation_error_deg = 0;
   long remembered = 0;  // successors valued by the loop's remembered cost-to-go (RTA*)
+  long unscored = 0;    // PlanResult::unscored (a goal successor ended the search first)
 };
 
 enum class SolveStatus { kSolved, kNotSolved, kSetupError };
