@@ -12,6 +12,8 @@
 // that expanded every node within the depth without reaching the goal returns the path to its
 // best node too (status depth_limited), or with commit_when_depth_limited off ends no_plan,
 // unless the start kept its actions below the probability floor (there is nothing else).
+// An expensive scorer (one that scores after pruning) scores the survivors at the goal first
+// and, when one of them is a successor, not the rest (PlannerOptions::goal_successors_first).
 #include <algorithm>
 #include <array>
 #include <chrono>
