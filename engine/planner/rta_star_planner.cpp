@@ -287,14 +287,14 @@ class RtaStarPlanner : public Planner {
                                const PlanningState& state, std::vector<Action>* kept,
                                std::vector<Pose>* poses, std::vector<double>* p, PlanResult* result,
                                std::string* error) {
+    if (!options.goal_successors_first) return score(problem, state, *kept, p, result, error);
     std::vector<size_t> at_goal, rest;
     for (size_t i = 0; i < kept->size(); ++i) {
       const Pose& pose = (*poses)[i];
       const bool goal = problem.goal.reached(pose) && !is_motionless(options, state, pose);
       (goal ? at_goal : rest).push_back(i);
     }
-    if (!options.goal_successors_first || at_goal.empty() || rest.empty())
-      return score(problem, state, *kept, p, result, error);
+    if (at_goal.empty() || rest.empty()) return score(problem, state, *kept, p, result, error);
     std::vector<double> p_goal, p_rest;
     if (!score(problem, state, subset(*kept, at_goal), &p_goal, result, error)) return false;
     if (std::any_of(p_goal.begin(), p_goal.end(),
