@@ -31,6 +31,14 @@ Pose interpolate(const Pose& T0, const Pose& T1, double s) {
                    r0.slerp(s, r1).toRotationMatrix());
 }
 
+// How far along the motion from T0 to T1 the hand follows the object: all the way within a
+// stable pose, SkillOptions::topple_follow_fraction when the up axis turns by more than 45 deg.
+double follow_fraction(const Pose& T0, const Pose& T1, const SkillOptions& o) {
+  const Eigen::Vector3d up0 = T0.linear().transpose().col(2);
+  const Eigen::Vector3d up1 = T1.linear().transpose().col(2);
+  return up0.dot(up1) < std::cos(M_PI / 4) ? o.topple_follow_fraction : 1.0;
+}
+
 }  // namespace
 
 std::vector<HandAxis> hfvc_hand_axes(const Eigen::Vector3d& n, double max_tilt) {
@@ -134,8 +142,9 @@ HfvcApproachPlanner::GripperReport HfvcApproachPlanner::check_carried(const Cand
                                                                       const Pose& subgoal) const {
   const Pose& T_O = scene_.object_pose;
   GripperReport r{{}, "hand carried to the subgoal"};
+  const double f = follow_fraction(T_O, subgoal, options_);
   for (int k = 1; k <= options_.follow_samples && !r.collision.collides; ++k) {
-    const double s = static_cast<double>(k) / options_.follow_samples;
+    const double s = f * k / options_.follow_samples;
     const Pose T = interpolate(T_O, subgoal, s) * T_O.inverse() * c.contact;
     r.collision = checker_->check_gripper(T, fingers(), options_.follow_margin, false, 0.0);
   }
@@ -169,7 +178,9 @@ HfvcApproach HfvcApproachPlanner::plan(const HfvcParameter& p) const {
   const CollisionChecker& checker = *checker_;
   const Pose& T_O = scene_.object_pose;
   const double fingers = this->fingers();
-  const Pose carry = p.subgoal * T_O.inverse();  // world motion of the object (and the hand)
+  // The object's (and the hand's) world motion while the hand follows it.
+  const double f = follow_fraction(T_O, p.subgoal, o);
+  const Pose carry = hfvc_followed_pose(T_O, p.subgoal, o) * T_O.inverse();
   const double m = o.collision_margin;
 
   HfvcApproach best;
@@ -213,11 +224,9 @@ HfvcApproach HfvcApproachPlanner::plan(const HfvcParameter& p) const {
                                     (goal_tcp.translation() - contact.translation()).norm() / 0.01,
                                     rotation_angle(carry.linear()) / 0.05))));
       for (int k = 1; k <= n; ++k) {
-        const Pose Tk =
-            interpolate(T_O, p.subgoal, static_cast<double>(k) / n) * T_O.inverse() * contact;
+        const Pose Tk = interpolate(T_O, p.subgoal, f * k / n) * T_O.inverse() * contact;
         std::vector<Eigen::VectorXd> seg;
-        const Pose Tprev =
-            interpolate(T_O, p.subgoal, static_cast<double>(k - 1) / n) * T_O.inverse() * contact;
+        const Pose Tprev = interpolate(T_O, p.subgoal, f * (k - 1) / n) * T_O.inverse() * contact;
         if (!ik_line(scene_, o.ik, o.max_joint_jump, q, Tprev, Tk, shelf_free, &seg, &follow_why))
           return false;
         q = seg.back();
@@ -252,6 +261,11 @@ HfvcApproach HfvcApproachPlanner::plan(const HfvcParameter& p) const {
   }
   best.message = last;
   return best;
+}
+
+Pose hfvc_followed_pose(const Pose& start, const Pose& subgoal, const SkillOptions& options) {
+  const double f = follow_fraction(start, subgoal, options);
+  return f < 1.0 ? interpolate(start, subgoal, f) : subgoal;  // exactly the subgoal otherwise
 }
 
 HfvcApproach plan_hfvc_approach(const PlanningScene& scene, const HfvcParameter& parameter,

@@ -114,6 +114,12 @@ class HfvcApproachPlanner {
   std::unique_ptr<CollisionChecker> checker_;
 };
 
+// Where the hand lets the object go on the way from `start` to `subgoal`: the subgoal itself
+// within a stable pose, the pose topple_follow_fraction of the way there for a topple. The
+// approach planner carries and checks the hand up to here; generators checking the carried hand
+// should too.
+Pose hfvc_followed_pose(const Pose& start, const Pose& subgoal, const SkillOptions& options);
+
 // One-off convenience (builds the checker each call).
 HfvcApproach plan_hfvc_approach(const PlanningScene& scene, const HfvcParameter& parameter,
                                 const SkillOptions& options);

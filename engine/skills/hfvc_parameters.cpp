@@ -105,8 +105,9 @@ void add_hfvc_parameters(const SkillContext& ctx, const ParameterOptions& o,
   const HfvcSkillScene scene = synthesis_scene(ctx);
   for (const int s : kept) {
     SubgoalPose& sg = set->subgoals[static_cast<size_t>(s)];
-    // The hand contact sticks: the hand moves rigidly with the object to the subgoal.
-    const Pose carry = sg.pose * T.inverse();
+    // The hand contact sticks: the hand moves rigidly with the object, as far as the skill
+    // follows it (a topple's object falls the rest of the way).
+    const Pose carry = hfvc_followed_pose(T, sg.pose, o.hfvc.skill) * T.inverse();
     for (const Contact& c : contacts) {
       const SurfacePoint& sp = data.grid[static_cast<size_t>(c.index)];
       if (skill_hand && o.reach.max_carried_poses > 0) {

@@ -7,6 +7,7 @@
 
 #include "geometry/catalogue.h"
 #include "shelfplan/source_dir.h"
+#include "sim/hfvc_approach.h"
 #include "sim/hfvc_skill.h"
 #include "sim/hfvc_skill_problem.h"
 #include "sim/panda.h"
@@ -78,6 +79,52 @@ TEST(HfvcSkill, ACallersPoseEstimatorIsUsedAtItsPeriod) {
   World world2(spec);
   const Outcome wrong = execute_hfvc(world2, p, o);
   EXPECT_FALSE(wrong.preconditions_satisfied) << wrong.message;
+}
+
+// A thin slab standing in the middle (2.3 cm deep, 8.8 cm tall, a scaled pudding box) pushed
+// high on its front: it tips over its back bottom edge onto its face, with the hand following
+// only the first half of the turn (the slab falls the rest of the way) and holding its
+// orientation loosely (10 N m/rad). Not the defaults yet (SkillOptions::topple_follow_fraction).
+TEST(HfvcSkill, AHighPushTopplesAThinSlabOntoItsFace) {
+  WorldSpec spec = standard_world_spec();
+  spec.object.primitive = Primitive::cuboid(0.0227, 0.079, 0.0882);
+  spec.object.mass = 0.09;
+  spec.object_pose.translation() << -0.04, 0.0, 0.0441;
+  HfvcParameter p;
+  p.label = "slab-front-topple";
+  p.contact_point << -0.0120, -0.0197, 0.022;
+  p.contact_normal << -1, 0, 0;
+  // R_y(90 deg) about the back bottom edge.
+  p.subgoal.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  p.subgoal.translation() << 0.0168, 0.0, 0.0121;
+  SkillOptions o;
+  o.topple_follow_fraction = 0.5;
+  o.cartesian.stiffness << 300, 300, 300, 10, 10, 10;
+  World world(spec);
+  const Outcome out = execute_hfvc(world, p, o);
+  EXPECT_EQ(out.status, ExecutionStatus::kCompleted) << out.message;
+  EXPECT_TRUE(out.faults.empty()) << out.message;
+  EXPECT_LT(out.up_axis_angle, 5 * M_PI / 180) << out.message;  // on its face, as aimed
+  EXPECT_LT(out.add_to_subgoal, 0.01) << out.message;
+  EXPECT_TRUE(out.preconditions_satisfied) << out.message;
+}
+
+// Where the approach planner lets the object go: a topple's halfway pose (45 deg of its 90,
+// the centroid halfway) with topple_follow_fraction 0.5, else exactly the subgoal.
+TEST(HfvcSkill, TheHandFollowsATopplePartWayAndASlideToTheEnd) {
+  const Pose start = make_pose(Eigen::Vector3d(-0.04, 0, 0.044), Eigen::Matrix3d::Identity());
+  const Pose topple =
+      make_pose(Eigen::Vector3d(0.017, 0, 0.012),
+                Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix());
+  const Pose slide = make_pose(Eigen::Vector3d(0.02, 0.01, 0.044),
+                               Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix());
+  SkillOptions half;
+  half.topple_follow_fraction = 0.5;
+  const Pose h = hfvc_followed_pose(start, topple, half);
+  EXPECT_NEAR(rotation_angle(start.linear().transpose() * h.linear()), M_PI / 4, 1e-9);
+  EXPECT_LT((h.translation() - 0.5 * (start.translation() + topple.translation())).norm(), 1e-12);
+  EXPECT_TRUE(hfvc_followed_pose(start, slide, half).isApprox(slide, 0));
+  EXPECT_TRUE(hfvc_followed_pose(start, topple, SkillOptions{}).isApprox(topple, 0));
 }
 
 TEST(HfvcSkill, TopContactSlideDragsABoxAlongTheWall) {
