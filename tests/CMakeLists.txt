@@ -20,6 +20,9 @@ add_test(NAME cli.interrupt_bench_solvers COMMAND bash
 add_test(NAME cli.execute_png COMMAND ${CMAKE_COMMAND}
   -DEXE=$<TARGET_FILE:shelfplan> -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/engine/cli_execute_png.cmake)
+add_test(NAME cli.execute_topple COMMAND ${CMAKE_COMMAND}
+  -DEXE=$<TARGET_FILE:shelfplan> -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/engine/cli_execute_topple.cmake)
 add_test(NAME cli.params_execute_roundtrip COMMAND ${CMAKE_COMMAND}
   -DEXE=$<TARGET_FILE:shelfplan> -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/engine/cli_params.cmake)

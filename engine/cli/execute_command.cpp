@@ -34,9 +34,10 @@ class ExecuteCommand : public Command {
                    "writes (docs/skills.md)")
         ->required();
     add_output_file(app, "--log", log_, "CSV time series of poses, forces, torques");
-    add_output_directory(app, "--png", png_,
-                   "Directory for PNG frames (frame_00000.png, ...: two shaded views, subgoal "
-                   "outline, contact force)");
+    add_output_directory(
+        app, "--png", png_,
+        "Directory for PNG frames (frame_00000.png, ...: two shaded views, subgoal "
+        "outline, contact force)");
     app.add_option("--png-period", png_period_, "Simulated seconds between PNG frames")
         ->check(number_in(0.01, 10.0));
     app.add_option("--noise-position", noise_p_, "Pose-estimate noise std (m)")
@@ -51,6 +52,14 @@ class ExecuteCommand : public Command {
     app.add_flag("--teleport-carry", teleport_carry_,
                  "Pick-and-place: set arm and held object at the end of the transfer instead of "
                  "simulating the carry (as the est-primitive scorer does)");
+    app.add_option("--topple-follow-fraction", topple_follow_,
+                   "Topples: the hand follows and is checked over this fraction of the turn "
+                   "(default 1, the whole turn; docs/sim.md, topples)")
+        ->check(number_in(0.05, 1.0));
+    app.add_option("--rotation-stiffness", rotation_stiffness_,
+                   "Cartesian controller's rotational stiffness in N m/rad (default 300, the "
+                   "reference's S_v)")
+        ->check(number_in(1.0, 1000.0));
   }
 
   int run(const CommonOptions& common) override {
@@ -64,6 +73,8 @@ class ExecuteCommand : public Command {
     options.synthesis_period = period_;
     options.teleport_transit = teleport_;
     options.teleport_carry = teleport_carry_;
+    options.topple_follow_fraction = topple_follow_;
+    options.cartesian.stiffness.tail<3>().setConstant(rotation_stiffness_);
     // --log records every step (the HFVC command and wrenches per step); frames need every 10th.
     options.log_period = !log_.empty() ? 1 : png_.empty() ? 0 : 10;
     World world(spec);
@@ -80,9 +91,9 @@ class ExecuteCommand : public Command {
       generated = all[static_cast<size_t>(index_)];
       const std::string skill = generated->skill == "hfvc" ? "hfvc" : "pick-place";
       if (!skill_.empty() && skill_ != skill)
-        throw InputError(params_, 0, 0, "--skill",
-                         "parameter " + std::to_string(index_) + " is a " + skill +
-                             " parameter, not " + skill_);
+        throw InputError(
+            params_, 0, 0, "--skill",
+            "parameter " + std::to_string(index_) + " is a " + skill + " parameter, not " + skill_);
       skill_ = skill;
       extra["parameter_type"] = generated->type;
       extra["subgoal_index"] = generated->subgoal_index;
@@ -93,8 +104,7 @@ class ExecuteCommand : public Command {
     if (skill_ == "hfvc") {
       const std::vector<HfvcParameter> params =
           generated ? std::vector<HfvcParameter>{generated->hfvc}
-                    : load_hfvc_parameters(params_, task.start, spec.object.primitive,
-                                            spec.shelf);
+                    : load_hfvc_parameters(params_, task.start, spec.object.primitive, spec.shelf);
       const size_t k = generated ? 0 : static_cast<size_t>(index_);
       if (!generated) check_index(params.size());
       label = params[k].label;
@@ -201,6 +211,7 @@ class ExecuteCommand : public Command {
   bool teleport_ = false;
   bool teleport_carry_ = false;
   double noise_p_ = 0, noise_r_ = 0;
+  double topple_follow_ = 1.0, rotation_stiffness_ = 300.0;
 };
 
 }  // namespace
