@@ -39,6 +39,11 @@ double follow_fraction(const Pose& T0, const Pose& T1, const SkillOptions& o) {
   return up0.dot(up1) < std::cos(M_PI / 4) ? o.topple_follow_fraction : 1.0;
 }
 
+// The pose a fraction f of the way from T0 to T1; exactly T1 for f = 1.
+Pose followed_pose(const Pose& T0, const Pose& T1, double f) {
+  return f < 1.0 ? interpolate(T0, T1, f) : T1;
+}
+
 }  // namespace
 
 std::vector<HandAxis> hfvc_hand_axes(const Eigen::Vector3d& n, double max_tilt) {
@@ -180,7 +185,7 @@ HfvcApproach HfvcApproachPlanner::plan(const HfvcParameter& p) const {
   const double fingers = this->fingers();
   // The object's (and the hand's) world motion while the hand follows it.
   const double f = follow_fraction(T_O, p.subgoal, o);
-  const Pose carry = hfvc_followed_pose(T_O, p.subgoal, o) * T_O.inverse();
+  const Pose carry = followed_pose(T_O, p.subgoal, f) * T_O.inverse();
   const double m = o.collision_margin;
 
   HfvcApproach best;
@@ -264,8 +269,7 @@ HfvcApproach HfvcApproachPlanner::plan(const HfvcParameter& p) const {
 }
 
 Pose hfvc_followed_pose(const Pose& start, const Pose& subgoal, const SkillOptions& options) {
-  const double f = follow_fraction(start, subgoal, options);
-  return f < 1.0 ? interpolate(start, subgoal, f) : subgoal;  // exactly the subgoal otherwise
+  return followed_pose(start, subgoal, follow_fraction(start, subgoal, options));
 }
 
 HfvcApproach plan_hfvc_approach(const PlanningScene& scene, const HfvcParameter& parameter,

@@ -54,12 +54,13 @@ class ExecuteCommand : public Command {
                  "simulating the carry (as the est-primitive scorer does)");
     app.add_option("--topple-follow-fraction", topple_follow_,
                    "Topples: the hand follows and is checked over this fraction of the turn "
-                   "(default 1, the whole turn; docs/sim.md, topples)")
-        ->check(number_in(0.05, 1.0));
+                   "(1: the whole turn; docs/sim.md, topples)")
+        ->check(number_in(0.05, 1.0))
+        ->capture_default_str();
     app.add_option("--rotation-stiffness", rotation_stiffness_,
-                   "Cartesian controller's rotational stiffness in N m/rad (default 300, the "
-                   "reference's S_v)")
-        ->check(number_in(1.0, 1000.0));
+                   "Cartesian controller's rotational stiffness in N m/rad")
+        ->check(number_in(1.0, 1000.0))
+        ->capture_default_str();
   }
 
   int run(const CommonOptions& common) override {
@@ -211,7 +212,9 @@ class ExecuteCommand : public Command {
   bool teleport_ = false;
   bool teleport_carry_ = false;
   double noise_p_ = 0, noise_r_ = 0;
-  double topple_follow_ = 1.0, rotation_stiffness_ = 300.0;
+  // The skill's own defaults, so that the command follows them when they change.
+  double topple_follow_ = SkillOptions{}.topple_follow_fraction;
+  double rotation_stiffness_ = SkillOptions{}.cartesian.stiffness[3];
 };
 
 }  // namespace

@@ -85,6 +85,8 @@ TEST(HfvcSkill, ACallersPoseEstimatorIsUsedAtItsPeriod) {
 // high on its front: it tips over its back bottom edge onto its face, with the hand following
 // only the first half of the turn (the slab falls the rest of the way) and holding its
 // orientation loosely (10 N m/rad). Not the defaults yet (SkillOptions::topple_follow_fraction).
+// In this idealised scene the defaults lay it down too; the perceived parameters of
+// problems/tasks/slab_topple.yaml, where they do not, are cli.execute_topple's.
 TEST(HfvcSkill, AHighPushTopplesAThinSlabOntoItsFace) {
   WorldSpec spec = standard_world_spec();
   spec.object.primitive = Primitive::cuboid(0.0227, 0.079, 0.0882);
