@@ -60,11 +60,10 @@ struct SkillOptions {
   // over this fraction of the motion only; the execution still aims at the subgoal, guarded by
   // the fault rules. Past its tipping point the object falls the rest of the way by itself, and
   // a hand made to follow it to the end turns 90 deg into the shelf, so with 1 the skill refuses
-  // natural topples (a high push on the face away from the fall). 0.5 together with a rotational
-  // stiffness of 10 N m/rad (cartesian.stiffness) laid more topples down on suite100 (docs/sim.md,
-  // 2026-12-25); not the default yet because it changes the labels the shipped data and model were
-  // made with.
-  double topple_follow_fraction = 1.0;
+  // natural topples (a high push on the face away from the fall). 0.5 together with the
+  // rotational stiffness of 10 N m/rad (cartesian.stiffness) laid more topples down on suite100
+  // (docs/sim.md, "Both together"); the default since gen-data behaviour 13.
+  double topple_follow_fraction = 0.5;
   // Approach and contact.
   double precontact_offset = 0.03;   // m off the contact point along its normal
   double approach_speed = 0.03;      // m/s

@@ -80,7 +80,10 @@ std::string generator_json(const GenDataOptions& options);
 // generator's start check and the skill (SkillOptions::refuse_start_press_above_cap).
 // 12: cylinders also have grasps across the diameter tilted 30 and 45 deg from the axis
 // (GraspOptions::cylinder_tilts), which changes the pick-and-place parameters of cylinders.
-inline constexpr int kGenDataBehaviour = 12;
+// 13: topples: the hand is followed with the object over half the turn only
+// (SkillOptions::topple_follow_fraction 0.5) and the Cartesian controller is soft in rotation
+// (10 N m/rad), which changes HFVC parameters of topples and every HFVC label.
+inline constexpr int kGenDataBehaviour = 13;
 
 struct ShardRange {
   uint32_t index = 0, count = 1;

@@ -1,7 +1,8 @@
 # `shelfplan execute --topple-follow-fraction --rotation-stiffness` on problems/tasks/slab_topple.yaml:
-# its first front topple leaves the slab standing with the defaults (exit 1) and lays it on its
-# face with the hand following half the turn at 10 N m/rad (exit 0, satisfied, up axis at the
-# subgoal's). A fraction outside [0.05, 1] is bad input (exit 2).
+# its first front topple lays the slab on its face with the defaults (the hand following half the
+# turn at 10 N m/rad: exit 0, satisfied, up axis at the subgoal's) and leaves it standing with the
+# reference's settings (the hand followed to the end at 300 N m/rad: exit 1). A fraction outside
+# [0.05, 1] is bad input (exit 2).
 cmake_policy(SET CMP0054 NEW)
 set(task ${SRC}/problems/tasks/slab_topple.yaml)
 set(json ${OUT}/shelfplan_topple_params.json)
@@ -23,21 +24,21 @@ endforeach()
 if(k EQUAL -1)
   message(FATAL_ERROR "no front_topple record in ${json}")
 endif()
-set(res ${OUT}/shelfplan_topple_default.json)
+set(res ${OUT}/shelfplan_topple_reference.json)
 execute_process(COMMAND ${EXE} execute ${task} --params ${json} --param ${k} --json ${res} --quiet
+                --topple-follow-fraction 1 --rotation-stiffness 300
                 RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
 if(NOT rc EQUAL 1)
-  message(FATAL_ERROR "execute --param ${k} with the defaults exited ${rc} (expected 1)\n${err}")
+  message(FATAL_ERROR "execute --param ${k} --topple-follow-fraction 1 --rotation-stiffness 300 exited ${rc} (expected 1)\n${err}")
 endif()
-set(res ${OUT}/shelfplan_topple_half.json)
+set(res ${OUT}/shelfplan_topple_default.json)
 execute_process(COMMAND ${EXE} execute ${task} --params ${json} --param ${k} --json ${res} --quiet
-                --topple-follow-fraction 0.5 --rotation-stiffness 10
                 RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
 file(READ ${res} r)
 string(JSON sat GET "${r}" preconditions_satisfied)
 string(JSON up GET "${r}" up_axis_angle_rad)
 if(NOT rc EQUAL 0 OR NOT sat STREQUAL "ON" OR up GREATER 0.1)
-  message(FATAL_ERROR "execute --topple-follow-fraction 0.5: exit ${rc}, satisfied ${sat}, up axis ${up} rad\n${err}")
+  message(FATAL_ERROR "execute --param ${k} with the defaults: exit ${rc}, satisfied ${sat}, up axis ${up} rad\n${err}")
 endif()
 execute_process(COMMAND ${EXE} execute ${task} --params ${json} --param ${k} --quiet
                 --topple-follow-fraction 2 RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)

@@ -326,12 +326,16 @@ TEST(SkillParameterTypes, HandBuiltCases) {
 
 // Toppling a box towards the opening while pushing its front face would carry the hand under
 // the object, into the floor: such pairs are dropped, while the same contact's slides stay.
+// The hand followed over the whole topple (topple_follow_fraction 1) meets the floor; with the
+// default half it does not, and the synthesis check drops the pairs instead (a push cannot
+// topple a box towards the hand).
 TEST(SkillParameters, CarriedHandMustStayOutOfTheShelf) {
   const Primitive box = Primitive::cuboid(0.04, 0.09, 0.14);
   const SkillContext c = context(box, yawed(0.0, 0.05, 0.07));
   ParameterOptions o;
   o.skills = SkillSelection::kHfvc;
   o.hfvc.check_synthesis = false;  // the carried-hand filter alone
+  o.hfvc.skill.topple_follow_fraction = 1;
   const ParameterSet s = generate_parameters(c, o);
   const std::vector<SurfacePoint> grid = contact_grid(box);
   int front_slides = 0;
@@ -343,6 +347,16 @@ TEST(SkillParameters, CarriedHandMustStayOutOfTheShelf) {
   }
   EXPECT_GT(front_slides, 0);
   EXPECT_GT(filtered(s, FilterReason::kCarriedHandCollides), 0);
+  ParameterOptions defaults;
+  defaults.skills = SkillSelection::kHfvc;
+  const ParameterSet d = generate_parameters(c, defaults);
+  EXPECT_GT(d.parameters.size(), 0u);
+  for (const SkillParameter& p : d.parameters) {
+    const std::string& face = grid[static_cast<size_t>(p.contact_index)].face;
+    EXPECT_FALSE(face == "x-" &&
+                 d.subgoals[static_cast<size_t>(p.subgoal_index)].label == "topple-x")
+        << p.label;
+  }
   o.reach.max_carried_poses = 0;  // off: every pair of kept subgoal and contact
   const ParameterSet all = generate_parameters(c, o);
   EXPECT_EQ(all.count(SkillKind::kHfvc), all.hfvc_subgoals_kept * all.contacts_kept);

@@ -45,8 +45,13 @@ TEST(HfvcSkill, TeleportedTransitPushesLikeTheDrivenOne) {
   EXPECT_TRUE(teleported.faults.empty()) << teleported.message;
   EXPECT_EQ(teleported.preconditions_satisfied, driven.preconditions_satisfied);
   EXPECT_TRUE(teleported.preconditions_satisfied);
+  // Both stop once within the skill's subgoal tolerance, not at the same point inside it: at
+  // 10 N m/rad in rotation the driven hand arrives a little turned from the transit and pushes
+  // 1.5 mm past the subgoal, the teleported one stops 5 mm short.
+  EXPECT_LT(driven.add_to_subgoal, 0.01) << driven.message;
+  EXPECT_LT(teleported.add_to_subgoal, 0.01) << teleported.message;
   EXPECT_NEAR(teleported.reached_pose.translation().x(), driven.reached_pose.translation().x(),
-              0.005);
+              0.01);
   EXPECT_LT(teleported.sim_time_s, 0.6 * driven.sim_time_s);
 }
 
@@ -126,7 +131,9 @@ TEST(HfvcSkill, TheHandFollowsATopplePartWayAndASlideToTheEnd) {
   EXPECT_NEAR(rotation_angle(start.linear().transpose() * h.linear()), M_PI / 4, 1e-9);
   EXPECT_LT((h.translation() - 0.5 * (start.translation() + topple.translation())).norm(), 1e-12);
   EXPECT_TRUE(hfvc_followed_pose(start, slide, half).isApprox(slide, 0));
-  EXPECT_TRUE(hfvc_followed_pose(start, topple, SkillOptions{}).isApprox(topple, 0));
+  SkillOptions whole;
+  whole.topple_follow_fraction = 1;
+  EXPECT_TRUE(hfvc_followed_pose(start, topple, whole).isApprox(topple, 0));
 }
 
 TEST(HfvcSkill, TopContactSlideDragsABoxAlongTheWall) {
@@ -167,8 +174,11 @@ TEST(HfvcSkill, TopContactSlideDragsABoxAlongTheWall) {
 
 // suite-1 task_000's lying sugar box 2 mm from the back wall, dragged 15 cm along y by a press
 // on its top: the hand comes in rolled so that the fingers open along y, the drag's direction.
-// Held by the default 300 N/m position spring the contact finger is pushed 10 mm open and the
-// box moves 3 mm; held shut by the motor's force (SkillOptions::closed_finger_force) it drags it.
+// Held by the default 300 N/m position spring the contact finger is pushed open; held shut by
+// the motor's force (SkillOptions::closed_finger_force) it stays shut and drags the box. With the
+// reference's 300 N m/rad in rotation the sprung hand moved the box 3 mm; since the hand is soft
+// in rotation (10 N m/rad) it tilts onto the box with its finger fully open and drags it too, so
+// the contrast is the finger, not where the box ends.
 double max_finger_opening(const ExecutionLog& log) {
   double open = 0;
   for (const LogRow& r : log.rows)
@@ -205,7 +215,7 @@ TEST(HfvcSkill, AClosedHandDoesNotGiveWayToATopSlidesDragAlongItsFingers) {
   const double moved = spec.object_pose.translation().y() - held.reached_pose.translation().y();
   EXPECT_GE(moved, 0.05) << held.message;
   EXPECT_TRUE(held.preconditions_satisfied) << held.message;
-  EXPECT_LT(held.add_to_subgoal, sprung.add_to_subgoal - 0.05);
+  EXPECT_LT(held.add_to_subgoal, 0.03) << held.message;
 }
 
 TEST(HfvcSkill, AssumedHandFrictionStaysAboveTheFloorsWhenThePadsCan) {
