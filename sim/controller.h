@@ -37,14 +37,10 @@ struct HandCommand {
 };
 
 struct CartesianControllerOptions {
-  // Table 4 of the reference, simulation row, except the rotational stiffness: the reference
-  // gives 300 for all six, which in rotation (N m/rad) is as stiff as in translation (N/m). At
-  // 300 N m/rad the hand resists the object's turn in a topple and the fingertip slides off
-  // before the tipping point; at 10 N m/rad (with SkillOptions::topple_follow_fraction 0.5)
-  // more topples complete, with no loss on bench-labels (docs/sim.md, "Both together").
-  Vector6d stiffness = (Vector6d() << 300, 300, 300, 10, 10, 10).finished();  // S_v: N/m, N m/rad
-  Vector6d force_gain = Vector6d::Constant(1);                                // S_f
-  Vector6d damping = (Vector6d() << 10, 10, 10, 1, 1, 1).finished();          // D
+  // Table 4 of the reference, simulation row.
+  Vector6d stiffness = Vector6d::Constant(300);                       // S_v: N/m, N m/rad
+  Vector6d force_gain = Vector6d::Constant(1);                        // S_f
+  Vector6d damping = (Vector6d() << 10, 10, 10, 1, 1, 1).finished();  // D
   // Damp relative to the commanded velocity (D (v_e - v)) instead of D v: removes the steady
   // lag D v_e / S_v of a moving target. Off to match the reference.
   bool velocity_feedforward = false;

@@ -32,11 +32,9 @@ Pose interpolate(const Pose& T0, const Pose& T1, double s) {
 }
 
 // How far along the motion from T0 to T1 the hand follows the object: all the way within a
-// stable pose, SkillOptions::topple_follow_fraction when the up axis turns by more than 45 deg.
+// stable pose, SkillOptions::topple_follow_fraction for a topple.
 double follow_fraction(const Pose& T0, const Pose& T1, const SkillOptions& o) {
-  const Eigen::Vector3d up0 = T0.linear().transpose().col(2);
-  const Eigen::Vector3d up1 = T1.linear().transpose().col(2);
-  return up0.dot(up1) < std::cos(M_PI / 4) ? o.topple_follow_fraction : 1.0;
+  return hfvc_is_topple(T0, T1) ? o.topple_follow_fraction : 1.0;
 }
 
 // The pose a fraction f of the way from T0 to T1; exactly T1 for f = 1.
@@ -266,6 +264,12 @@ HfvcApproach HfvcApproachPlanner::plan(const HfvcParameter& p) const {
   }
   best.message = last;
   return best;
+}
+
+bool hfvc_is_topple(const Pose& start, const Pose& subgoal) {
+  const Eigen::Vector3d up0 = start.linear().transpose().col(2);
+  const Eigen::Vector3d up1 = subgoal.linear().transpose().col(2);
+  return up0.dot(up1) < std::cos(M_PI / 4);
 }
 
 Pose hfvc_followed_pose(const Pose& start, const Pose& subgoal, const SkillOptions& options) {

@@ -114,6 +114,10 @@ class HfvcApproachPlanner {
   std::unique_ptr<CollisionChecker> checker_;
 };
 
+// Whether the motion from `start` to `subgoal` changes the stable pose: the world's up axis,
+// seen in the object frame, turns by more than 45 deg.
+bool hfvc_is_topple(const Pose& start, const Pose& subgoal);
+
 // Where the hand lets the object go on the way from `start` to `subgoal`: the subgoal itself
 // within a stable pose, the pose topple_follow_fraction of the way there for a topple. The
 // approach planner carries and checks the hand up to here; generators checking the carried hand

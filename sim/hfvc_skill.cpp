@@ -97,7 +97,10 @@ Outcome execute_hfvc(World& world, const HfvcParameter& p, const SkillOptions& o
   // 1. Everything that can be decided before moving: the synthesis at the start pose, then the
   // hand's way to the pre-contact pose and through the whole motion (sim/hfvc_approach.h).
   run.set_phase("plan");
-  const HfvcProblem problem = hfvc_skill_problem(world, p, o, run.estimate_object_pose());
+  const Pose start_estimate = run.estimate_object_pose();
+  const HfvcProblem problem = hfvc_skill_problem(world, p, o, start_estimate);
+  if (o.topple_rotation_stiffness > 0 && hfvc_is_topple(start_estimate, p.subgoal))
+    run.cartesian().mutable_options().stiffness.tail<3>().setConstant(o.topple_rotation_stiffness);
   HfvcSynthesizer synth(problem, hfvc_skill_synthesis_options(problem, o));
   auto arrived = [&](const Pose& est) {
     return (est.translation() - p.subgoal.translation()).norm() < o.arrived_position &&

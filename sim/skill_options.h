@@ -60,10 +60,17 @@ struct SkillOptions {
   // over this fraction of the motion only; the execution still aims at the subgoal, guarded by
   // the fault rules. Past its tipping point the object falls the rest of the way by itself, and
   // a hand made to follow it to the end turns 90 deg into the shelf, so with 1 the skill refuses
-  // natural topples (a high push on the face away from the fall). 0.5 together with the
-  // rotational stiffness of 10 N m/rad (cartesian.stiffness) laid more topples down on suite100
-  // (docs/sim.md, "Both together"); the default since gen-data behaviour 13.
+  // natural topples (a high push on the face away from the fall). 0.5 together with
+  // topple_rotation_stiffness laid more topples down on suite100 (docs/sim.md, "Both together");
+  // the default since gen-data behaviour 13.
   double topple_follow_fraction = 0.5;
+  // The Cartesian controller's rotational stiffness (N m/rad) for topples (the same test as
+  // topple_follow_fraction, on the estimated start pose); 0 keeps cartesian.stiffness. The
+  // reference's Table 4 gives 300 in rotation as in translation, at which the hand resists the
+  // object's turn and the fingertip slides off before the tipping point. Topples only: pivots
+  // and slides need the stiff rotation (10 N m/rad for every HFVC skill lost 4 of suite100's
+  // same-stable-pose tasks for no-pc, docs/sim.md).
+  double topple_rotation_stiffness = 10;
   // Approach and contact.
   double precontact_offset = 0.03;   // m off the contact point along its normal
   double approach_speed = 0.03;      // m/s

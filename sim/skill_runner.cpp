@@ -20,6 +20,10 @@ void SkillRunner::check_options(const SkillOptions& o) {
     throw InputError("", 0, 0, "pose_noise_rotation",
                      "must be in [0, " + std::to_string(kMaxPoseNoiseRotation) + "] rad");
   if (o.synthesis_period < 1) throw InputError("", 0, 0, "synthesis_period", "must be >= 1");
+  if (!(o.topple_follow_fraction > 0 && o.topple_follow_fraction <= 1))
+    throw InputError("", 0, 0, "topple_follow_fraction", "must be in (0, 1]");
+  if (!(o.topple_rotation_stiffness >= 0))
+    throw InputError("", 0, 0, "topple_rotation_stiffness", "must be >= 0 N m/rad");
   if (!(o.pose_estimator_period >= 0))
     throw InputError("", 0, 0, "pose_estimator_period", "must be >= 0");
 }

@@ -82,7 +82,8 @@ std::string generator_json(const GenDataOptions& options);
 // (GraspOptions::cylinder_tilts), which changes the pick-and-place parameters of cylinders.
 // 13: topples: the hand is followed with the object over half the turn only
 // (SkillOptions::topple_follow_fraction 0.5) and the Cartesian controller is soft in rotation
-// (10 N m/rad), which changes HFVC parameters of topples and every HFVC label.
+// during topples (topple_rotation_stiffness 10 N m/rad), which changes the topple parameters
+// and their labels.
 inline constexpr int kGenDataBehaviour = 13;
 
 struct ShardRange {

@@ -1,4 +1,4 @@
-# `shelfplan execute --topple-follow-fraction --rotation-stiffness` on problems/tasks/slab_topple.yaml:
+# `shelfplan execute --topple-follow-fraction --topple-rotation-stiffness` on problems/tasks/slab_topple.yaml:
 # its first front topple lays the slab on its face with the defaults (the hand following half the
 # turn at 10 N m/rad: exit 0, satisfied, up axis at the subgoal's) and leaves it standing with the
 # reference's settings (the hand followed to the end at 300 N m/rad: exit 1). A fraction outside
@@ -26,10 +26,10 @@ if(k EQUAL -1)
 endif()
 set(res ${OUT}/shelfplan_topple_reference.json)
 execute_process(COMMAND ${EXE} execute ${task} --params ${json} --param ${k} --json ${res} --quiet
-                --topple-follow-fraction 1 --rotation-stiffness 300
+                --topple-follow-fraction 1 --topple-rotation-stiffness 300
                 RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
 if(NOT rc EQUAL 1)
-  message(FATAL_ERROR "execute --param ${k} --topple-follow-fraction 1 --rotation-stiffness 300 exited ${rc} (expected 1)\n${err}")
+  message(FATAL_ERROR "execute --param ${k} --topple-follow-fraction 1 --topple-rotation-stiffness 300 exited ${rc} (expected 1)\n${err}")
 endif()
 set(res ${OUT}/shelfplan_topple_default.json)
 execute_process(COMMAND ${EXE} execute ${task} --params ${json} --param ${k} --json ${res} --quiet

@@ -45,13 +45,8 @@ TEST(HfvcSkill, TeleportedTransitPushesLikeTheDrivenOne) {
   EXPECT_TRUE(teleported.faults.empty()) << teleported.message;
   EXPECT_EQ(teleported.preconditions_satisfied, driven.preconditions_satisfied);
   EXPECT_TRUE(teleported.preconditions_satisfied);
-  // Both stop once within the skill's subgoal tolerance, not at the same point inside it: at
-  // 10 N m/rad in rotation the driven hand arrives a little turned from the transit and pushes
-  // 1.5 mm past the subgoal, the teleported one stops 5 mm short.
-  EXPECT_LT(driven.add_to_subgoal, 0.01) << driven.message;
-  EXPECT_LT(teleported.add_to_subgoal, 0.01) << teleported.message;
   EXPECT_NEAR(teleported.reached_pose.translation().x(), driven.reached_pose.translation().x(),
-              0.01);
+              0.005);
   EXPECT_LT(teleported.sim_time_s, 0.6 * driven.sim_time_s);
 }
 
@@ -89,9 +84,10 @@ TEST(HfvcSkill, ACallersPoseEstimatorIsUsedAtItsPeriod) {
 // A thin slab standing in the middle (2.3 cm deep, 8.8 cm tall, a scaled pudding box) pushed
 // high on its front: it tips over its back bottom edge onto its face, with the hand following
 // only the first half of the turn (the slab falls the rest of the way) and holding its
-// orientation loosely (10 N m/rad). Not the defaults yet (SkillOptions::topple_follow_fraction).
-// In this idealised scene the defaults lay it down too; the perceived parameters of
-// problems/tasks/slab_topple.yaml, where they do not, are cli.execute_topple's.
+// orientation loosely (10 N m/rad): the defaults (SkillOptions::topple_follow_fraction,
+// topple_rotation_stiffness). In this idealised scene the old settings (1, 300) lay it down too;
+// the perceived parameters of problems/tasks/slab_topple.yaml, where they do not, are
+// cli.execute_topple's.
 TEST(HfvcSkill, AHighPushTopplesAThinSlabOntoItsFace) {
   WorldSpec spec = standard_world_spec();
   spec.object.primitive = Primitive::cuboid(0.0227, 0.079, 0.0882);
@@ -104,9 +100,7 @@ TEST(HfvcSkill, AHighPushTopplesAThinSlabOntoItsFace) {
   // R_y(90 deg) about the back bottom edge.
   p.subgoal.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
   p.subgoal.translation() << 0.0168, 0.0, 0.0121;
-  SkillOptions o;
-  o.topple_follow_fraction = 0.5;
-  o.cartesian.stiffness << 300, 300, 300, 10, 10, 10;
+  const SkillOptions o;
   World world(spec);
   const Outcome out = execute_hfvc(world, p, o);
   EXPECT_EQ(out.status, ExecutionStatus::kCompleted) << out.message;
@@ -134,6 +128,24 @@ TEST(HfvcSkill, TheHandFollowsATopplePartWayAndASlideToTheEnd) {
   SkillOptions whole;
   whole.topple_follow_fraction = 1;
   EXPECT_TRUE(hfvc_followed_pose(start, topple, whole).isApprox(topple, 0));
+  EXPECT_TRUE(hfvc_is_topple(start, topple));
+  EXPECT_FALSE(hfvc_is_topple(start, slide));
+}
+
+// The soft rotation is for topples only: a push runs at the reference's 300 N m/rad whatever
+// topple_rotation_stiffness says, step for step.
+TEST(HfvcSkill, TheToppleRotationStiffnessLeavesAPushAlone) {
+  const WorldSpec spec = push_box_world_spec();
+  const HfvcParameter p = front_push_parameter(spec, 0.06);
+  SkillOptions soft, stiff;
+  soft.topple_rotation_stiffness = 10;
+  stiff.topple_rotation_stiffness = 300;
+  World w1(spec), w2(spec);
+  const Outcome a = execute_hfvc(w1, p, soft);
+  const Outcome b = execute_hfvc(w2, p, stiff);
+  EXPECT_TRUE(a.preconditions_satisfied) << a.message;
+  EXPECT_TRUE(a.reached_pose.isApprox(b.reached_pose, 0)) << a.message;
+  EXPECT_EQ(a.syntheses, b.syntheses);
 }
 
 TEST(HfvcSkill, TopContactSlideDragsABoxAlongTheWall) {
@@ -174,11 +186,8 @@ TEST(HfvcSkill, TopContactSlideDragsABoxAlongTheWall) {
 
 // suite-1 task_000's lying sugar box 2 mm from the back wall, dragged 15 cm along y by a press
 // on its top: the hand comes in rolled so that the fingers open along y, the drag's direction.
-// Held by the default 300 N/m position spring the contact finger is pushed open; held shut by
-// the motor's force (SkillOptions::closed_finger_force) it stays shut and drags the box. With the
-// reference's 300 N m/rad in rotation the sprung hand moved the box 3 mm; since the hand is soft
-// in rotation (10 N m/rad) it tilts onto the box with its finger fully open and drags it too, so
-// the contrast is the finger, not where the box ends.
+// Held by the default 300 N/m position spring the contact finger is pushed 10 mm open and the
+// box moves 3 mm; held shut by the motor's force (SkillOptions::closed_finger_force) it drags it.
 double max_finger_opening(const ExecutionLog& log) {
   double open = 0;
   for (const LogRow& r : log.rows)
@@ -215,7 +224,7 @@ TEST(HfvcSkill, AClosedHandDoesNotGiveWayToATopSlidesDragAlongItsFingers) {
   const double moved = spec.object_pose.translation().y() - held.reached_pose.translation().y();
   EXPECT_GE(moved, 0.05) << held.message;
   EXPECT_TRUE(held.preconditions_satisfied) << held.message;
-  EXPECT_LT(held.add_to_subgoal, 0.03) << held.message;
+  EXPECT_LT(held.add_to_subgoal, sprung.add_to_subgoal - 0.05);
 }
 
 TEST(HfvcSkill, AssumedHandFrictionStaysAboveTheFloorsWhenThePadsCan) {
