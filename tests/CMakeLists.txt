@@ -35,6 +35,9 @@ add_test(NAME cli.calibrate COMMAND ${CMAKE_COMMAND}
 add_test(NAME cli.gen_data COMMAND ${CMAKE_COMMAND}
   -DEXE=$<TARGET_FILE:shelfplan> -DOUT=${CMAKE_CURRENT_BINARY_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/engine/cli_gen_data.cmake)
+add_test(NAME cli.train_current_labels COMMAND ${CMAKE_COMMAND}
+  -DEXE=$<TARGET_FILE:shelfplan> -DOUT=${CMAKE_CURRENT_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/engine/cli_train_current_labels.cmake)
 
 if(SHELFPLAN_BUILD_BENCH)
   add_subdirectory(bench)

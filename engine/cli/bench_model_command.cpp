@@ -174,7 +174,7 @@ class BenchModelCommand : public Command {
           {procedural_state(rng), Eigen::Vector3d::Ones(), false, "procedural", ""});
       for (const HfvcParameter& p : random_params(set.scenes.back().state.object_pose, 16, rng))
         set.examples.push_back(
-            {static_cast<uint32_t>(s), p, rng() % 2 == 0, p.subgoal, "procedural"});
+            {static_cast<uint32_t>(s), p, rng() % 2 == 0, p.subgoal, "procedural", ""});
     }
     TrainOptions o;
     o.variant = info.variant;

@@ -10,6 +10,7 @@
 #include "engine/cli/gnuplot.h"
 #include "engine/cli/model_options.h"
 #include "engine/cli/output.h"
+#include "engine/data/label_history.h"
 #include "geometry/input_error.h"
 #include "optim/precondition/trainer.h"
 
@@ -56,6 +57,9 @@ class TrainCommand : public Command {
     app.add_option("--max-per-scene", max_per_scene_,
                    "Use at most this many examples of each scene, chosen with --seed (0 = all)")
         ->check(CLI::NonNegativeNumber);
+    app.add_flag("--current-labels-only", current_only_,
+                 "Drop the HFVC examples of older shards whose label the current generator would "
+                 "not give (every HFVC label before gen-data behaviour 11, topples before 13)");
     add_size_options(app, &options_.sizes);
   }
 
@@ -77,7 +81,12 @@ class TrainCommand : public Command {
       throw InputError("", 0, 0, "--joint-cloud", bad);
     TrainingSet all;
     progress.line("reading " + data_);
-    const LoadSummary load = load_training_dirs(dirs_, &all);
+    LoadOptions load_options;
+    if (current_only_)
+      load_options.keep = [](const DatasetInfo& info, const ExecutionRecord& ex) {
+        return hfvc_label_current(info, ex);
+      };
+    const LoadSummary load = load_training_dirs(dirs_, &all, load_options);
     if (!load.ok) throw InputError(data_, 0, 0, "--data", load.message);
     cap_examples_per_scene(&all, max_per_scene_, common.seed);
     if (max_examples_ > 0 && all.examples.size() > max_examples_)
@@ -91,14 +100,18 @@ class TrainCommand : public Command {
                   std::to_string(validation.examples.size()) + " validation (" +
                   std::to_string(validation.positives()) + " positive), from " +
                   std::to_string(load.files) + " shards, " + std::to_string(load.scenes) +
-                  " scenes (" + std::to_string(load.skipped_scenes) + " skipped)");
+                  " scenes (" + std::to_string(load.skipped_scenes) + " skipped)" +
+                  (current_only_
+                       ? "; " + std::to_string(load.dropped) + " examples with stale labels dropped"
+                       : ""));
     char about[512];
     std::snprintf(about, sizeof about,
                   "%s: %zu shards, %zu scenes, %zu train examples (%zu positive); seed %llu, "
-                  "batch %d, lr %g (%s)",
+                  "batch %d, lr %g (%s)%s",
                   data_.c_str(), load.files, load.scenes, train.examples.size(), train.positives(),
                   static_cast<unsigned long long>(options_.seed), options_.batch_size,
-                  options_.learning_rate, schedule_.c_str());
+                  options_.learning_rate, schedule_.c_str(),
+                  current_only_ ? "; current labels only" : "");
     options_.trained_on = about;
     const auto wall = std::chrono::steady_clock::now();
     std::vector<EpochReport> reports;
@@ -196,6 +209,7 @@ class TrainCommand : public Command {
   double held_out_ = 0.1;
   size_t max_examples_ = 0;
   int max_per_scene_ = 0;
+  bool current_only_ = false;
   TrainOptions options_;
 };
 

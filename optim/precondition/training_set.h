@@ -3,6 +3,7 @@
 // cloud split into object and environment points, the perceived pose) and the executions run
 // from it. Built from the `data` engineer's dataset files (optim/precondition/dataset.h) by
 // load_training_dir; tests build them directly.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,8 @@
 
 namespace shelfplan {
 struct Dataset;
+struct DatasetInfo;
+struct ExecutionRecord;
 }
 
 namespace shelfplan::precondition {
@@ -44,12 +47,16 @@ struct LoadSummary {
   std::string message;  // names the file and the field on failure
   size_t files = 0, scenes = 0, executions = 0, hfvc_examples = 0;
   size_t skipped_scenes = 0;  // perception failed or no object / environment points
+  size_t dropped = 0;         // HFVC examples LoadOptions::keep refused
 };
 
 // Cloud points kept per scene in memory (the model subsamples 256 + 256 of them per example).
 struct LoadOptions {
   int max_object_points = 2048, max_environment_points = 4096;
   uint64_t seed = 1;  // the in-memory subsample
+  // Which HFVC executions to keep (null: all), e.g. only those whose label the current
+  // generator would still give (engine/data/label_history.h).
+  std::function<bool(const DatasetInfo&, const ExecutionRecord&)> keep;
 };
 
 // Appends the HFVC executions of one dataset (pick-and-place executions are not this model's).

@@ -66,6 +66,10 @@ void append_dataset(const Dataset& data, const std::string& source, const LoadOp
   for (const ExecutionRecord& ex : data.executions) {
     summary->executions++;
     if (ex.skill != "hfvc" || ex.scene >= scene_row.size() || scene_row[ex.scene] < 0) continue;
+    if (options.keep && !options.keep(data.info, ex)) {
+      summary->dropped++;
+      continue;
+    }
     TrainingExample e;
     e.scene = static_cast<uint32_t>(scene_row[ex.scene]);
     e.param.subgoal = ex.subgoal;
@@ -124,6 +128,7 @@ LoadSummary load_training_dirs(const std::vector<std::string>& dirs, TrainingSet
     all.executions += s.executions;
     all.hfvc_examples += s.hfvc_examples;
     all.skipped_scenes += s.skipped_scenes;
+    all.dropped += s.dropped;
   }
   return all;
 }

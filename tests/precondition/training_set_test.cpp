@@ -93,6 +93,29 @@ TEST(TrainingSet, LoadsHfvcExamplesOfPerceivedScenesThroughTheReader) {
   fs::remove_all(dir);
 }
 
+// LoadOptions::keep sees each HFVC execution with its shard's info; what it refuses is counted,
+// not loaded (pick-and-place and unperceived scenes are left out before it is asked).
+TEST(TrainingSet, TheKeepPredicateDropsAndCountsExamples) {
+  Dataset d = two_scenes();
+  d.info.generator = "{\"behaviour\":7}";
+  d.executions[2].type = "front_topple";  // the pick-and-place record: never asked
+  d.executions[0].type = "front_topple";
+  LoadOptions o;
+  int asked = 0;
+  o.keep = [&asked](const DatasetInfo& info, const ExecutionRecord& ex) {
+    ++asked;
+    EXPECT_EQ(info.generator, "{\"behaviour\":7}");
+    return ex.type != "front_topple";
+  };
+  TrainingSet set;
+  LoadSummary s;
+  append_dataset(d, "mem", o, &set, &s);
+  EXPECT_EQ(asked, 3);
+  EXPECT_EQ(s.dropped, 1u);
+  ASSERT_EQ(set.examples.size(), 2u);
+  for (const TrainingExample& e : set.examples) EXPECT_EQ(e.type, "front_push");
+}
+
 TEST(TrainingSet, MissingOrEmptyDirectoryIsAnError) {
   TrainingSet set;
   EXPECT_FALSE(load_training_dir("/nonexistent/shelfplan", &set).ok);
@@ -112,7 +135,7 @@ TEST(TrainingSet, ScaleSplitHoldsOutTheExtremeScales) {
     scene.scale = Eigen::Vector3d(0.95, 0.6 + 0.7 * s / 19.0, 1.0);  // s = 0 and 19 are extreme
     all.scenes.push_back(scene);
     for (int k = 0; k < 5; ++k)
-      all.examples.push_back({static_cast<uint32_t>(s), {}, k % 2 == 0, {}, ""});
+      all.examples.push_back({static_cast<uint32_t>(s), {}, k % 2 == 0, {}, "", ""});
   }
   TrainingSet train, held;
   split_by_scale(all, 0.1, &train, &held);
