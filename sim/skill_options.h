@@ -67,9 +67,9 @@ struct SkillOptions {
   // The Cartesian controller's rotational stiffness (N m/rad) for topples (the same test as
   // topple_follow_fraction, on the estimated start pose); 0 keeps cartesian.stiffness. The
   // reference's Table 4 gives 300 in rotation as in translation, at which the hand resists the
-  // object's turn and the fingertip slides off before the tipping point. Topples only: pivots
-  // and slides need the stiff rotation (10 N m/rad for every HFVC skill lost 4 of suite100's
-  // same-stable-pose tasks for no-pc, docs/sim.md).
+  // object's turn and the fingertip slides off before the tipping point. Topples only, so that
+  // every other HFVC execution (and its label in older data) stays as with the reference's gains;
+  // 10 N m/rad for every HFVC skill measured no better (docs/sim.md, "Both together").
   double topple_rotation_stiffness = 10;
   // Approach and contact.
   double precontact_offset = 0.03;   // m off the contact point along its normal
