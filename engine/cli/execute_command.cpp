@@ -57,7 +57,7 @@ class ExecuteCommand : public Command {
                    "(1: the whole turn; docs/sim.md, topples)")
         ->check(number_in(0.05, 1.0))
         ->capture_default_str();
-    app.add_option("--topple-rotation-stiffness", rotation_stiffness_,
+    app.add_option("--topple-rotation-stiffness", topple_stiffness_,
                    "Topples: the Cartesian controller's rotational stiffness in N m/rad "
                    "(300: the reference's, as for every other HFVC skill)")
         ->check(number_in(1.0, 1000.0))
@@ -76,7 +76,7 @@ class ExecuteCommand : public Command {
     options.teleport_transit = teleport_;
     options.teleport_carry = teleport_carry_;
     options.topple_follow_fraction = topple_follow_;
-    options.topple_rotation_stiffness = rotation_stiffness_;
+    options.topple_rotation_stiffness = topple_stiffness_;
     // --log records every step (the HFVC command and wrenches per step); frames need every 10th.
     options.log_period = !log_.empty() ? 1 : png_.empty() ? 0 : 10;
     World world(spec);
@@ -215,7 +215,7 @@ class ExecuteCommand : public Command {
   double noise_p_ = 0, noise_r_ = 0;
   // The skill's own defaults, so that the command follows them when they change.
   double topple_follow_ = SkillOptions{}.topple_follow_fraction;
-  double rotation_stiffness_ = SkillOptions{}.topple_rotation_stiffness;
+  double topple_stiffness_ = SkillOptions{}.topple_rotation_stiffness;
 };
 
 }  // namespace

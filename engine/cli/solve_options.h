@@ -61,9 +61,10 @@ inline void add_failure_cost_option(CLI::App& app, SolveRunOptions* o) {
          "--failure-cost",
          [o](const std::string& name) { parse_failure_cost(name, &o->failure_cost); },
          "What the heuristic charges for an action that may fail: reference ((1-p)*1, "
-         "the default) or stay-put ((1-p)*(D(parent,goal)+D(parent,child)))")
-      ->check(
-          CLI::IsMember({to_string(FailureCost::kReference), to_string(FailureCost::kStayPut)}));
+         "the default), stay-put ((1-p)*(D(parent,goal)+D(parent,child))) or stay-floor "
+         "((1-p)*max(X,D(parent,goal)), X = --failure-penalty)")
+      ->check(CLI::IsMember({to_string(FailureCost::kReference), to_string(FailureCost::kStayPut),
+                             to_string(FailureCost::kStayFloor)}));
   app.add_option("--min-probability", o->min_probability,
                  "Actions the scorer gives a lower probability are not planned (default 0.05; 0 "
                  "keeps all, as the reference)")
@@ -74,7 +75,7 @@ inline void add_failure_cost_option(CLI::App& app, SolveRunOptions* o) {
       ->check(CLI::Range(0.0, 100.0));
   app.add_option("--failure-penalty", o->failure_penalty,
                  "With --failure-cost reference: the heuristic's charge X in (1-p)*X for an action "
-                 "that fails (default 1, the reference's)")
+                 "that fails (default 1, the reference's); with stay-floor the X in max(X, D)")
       ->check(CLI::Range(0.0, 100.0));
   app.add_flag_callback(
       "--stop-below-floor", [o] { o->keep_unlikely_when_nothing_else = false; },

@@ -34,11 +34,20 @@ const char* to_string(PlanStatus s) {
 }
 
 const char* to_string(FailureCost c) {
-  return c == FailureCost::kStayPut ? "stay-put" : "reference";
+  switch (c) {
+    case FailureCost::kReference:
+      return "reference";
+    case FailureCost::kStayPut:
+      return "stay-put";
+    case FailureCost::kStayFloor:
+      return "stay-floor";
+  }
+  return "?";
 }
 
 bool parse_failure_cost(const std::string& s, FailureCost* out) {
-  for (const FailureCost c : {FailureCost::kReference, FailureCost::kStayPut})
+  for (const FailureCost c :
+       {FailureCost::kReference, FailureCost::kStayPut, FailureCost::kStayFloor})
     if (s == to_string(c)) {
       *out = c;
       return true;

@@ -27,8 +27,14 @@ enum class FailureCost {
   // was, with the same motion still to do. Not the reference's; parameter-free, and a move
   // away from the goal can no longer win on p alone (docs/planning.md, 2026-12-21).
   kStayPut,
+  // (1 - p) * max(X, D(parent, goal)), X the failure penalty: the reference's charge, but never
+  // less than the distance the object still has from where a failure leaves it. Far from the
+  // goal (D > X: a large turn, a topple still to do) the reference's charge makes the least
+  // likely action the cheapest, so `ours` executed the same p = 0.1-0.2 slide over and over
+  // (suite100 task_058, 2026-12-25); near the goal it is the reference's.
+  kStayFloor,
 };
-const char* to_string(FailureCost c);                             // "reference", "stay-put"
+const char* to_string(FailureCost c);  // "reference", "stay-put", "stay-floor"
 bool parse_failure_cost(const std::string& s, FailureCost* out);  // false for unknown names
 
 struct PlannerOptions {

@@ -3,7 +3,8 @@
 // expansion generates every parameter, scores them in one batch, keeps one per subgoal pose
 // (softmax sampling) and predicts where each leaves the object. Edge cost: D(parent, child)
 // (d + 0.5 theta); heuristic: p * D(child, goal) + (1 - p) * 1, with p the incoming action's
-// predicted probability (or, with FailureCost::kStayPut, (1 - p) * (D(parent, goal) + d)),
+// predicted probability (or, with FailureCost::kStayPut, (1 - p) * (D(parent, goal) + d), with
+// kStayFloor (1 - p) * max(1, D(parent, goal))),
 // plus PlannerOptions::stable_pose_penalty per topple still to do on each branch. The
 // search stops at the first expansion that generates a node passing the goal test, and returns
 // the path to the one of them with the smallest f. When the expansions or the time run out
@@ -27,6 +28,19 @@
 
 namespace shelfplan {
 namespace {
+
+// What the heuristic's failure branch charges (FailureCost), before the stable-pose term.
+double failure_charge(const PlannerOptions& o, double parent_to_goal, double step) {
+  switch (o.failure_cost) {
+    case FailureCost::kStayPut:
+      return parent_to_goal + step;
+    case FailureCost::kStayFloor:
+      return std::max(o.failure_penalty, parent_to_goal);
+    case FailureCost::kReference:
+      break;
+  }
+  return o.failure_penalty;
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -198,8 +212,7 @@ class RtaStarPlanner : public Planner {
       child.step = {kept[i], p[i], poses[i]};
       const double d = pose_distance(state.pose, poses[i]);
       child.g = nodes_[id].g + d;
-      const double fail = options.failure_cost == FailureCost::kStayPut ? parent_to_goal + d
-                                                                        : options.failure_penalty;
+      const double fail = failure_charge(options, parent_to_goal, d);
       child.to_go = distance_to_go(problem, poses[i], result);
       child.after = c * topples(poses[i]);
       child.if_failed = fail + c * parent_topples;

@@ -335,6 +335,50 @@ TEST(Planner, SmallerFailurePenaltyPrefersProgressOverLikelihood) {
   EXPECT_DOUBLE_EQ(r.steps[0].p, 0.5);
 }
 
+// Far from the goal (2 m, so D > 1 everywhere) the reference's charge of 1 for a failure is
+// less than any success leaves to do, so the least likely move is the cheapest: it takes a
+// p = 0.1 side step over the p = 0.9 step towards the goal. stay-floor charges a failure at
+// least the distance still to go from where it leaves the object, and takes the likely step.
+class TowardsGoalIsLikely : public Scorer {
+ public:
+  std::string name() const override { return "towards-goal-is-likely"; }
+  ScoreResult score(const PlanningState& s, const std::vector<Action>& actions) override {
+    ScoreResult r;
+    for (const Action& a : actions)
+      r.p.push_back(a.subgoal.translation().x() > s.pose.translation().x() + 1e-9 ? 0.9 : 0.1);
+    return r;
+  }
+};
+
+TEST(Planner, StayFloorFailureCostTakesTheLikelyStepFarFromTheGoal) {
+  GridGenerator gen(0.05, 1, false);
+  TowardsGoalIsLikely scorer;
+  Fixture f(gen, scorer, make_pose({2.0, 0, 0.05}));
+  PlannerOptions o;
+  o.max_expansions = 1;
+  const PlanResult reference = f.planner->plan(f.problem, o);
+  ASSERT_EQ(reference.steps.size(), 1u) << reference.message;
+  EXPECT_DOUBLE_EQ(reference.steps[0].p, 0.1);
+  o.failure_cost = FailureCost::kStayFloor;
+  const PlanResult floor = f.planner->plan(f.problem, o);
+  ASSERT_EQ(floor.steps.size(), 1u) << floor.message;
+  EXPECT_DOUBLE_EQ(floor.steps[0].p, 0.9);
+  EXPECT_NEAR(floor.steps[0].predicted.translation().x(), 0.05, 1e-9);
+}
+
+// Near the goal (30 cm: D < 1) stay-floor is the reference's charge: the same choice.
+TEST(Planner, StayFloorFailureCostIsTheReferenceNearTheGoal) {
+  TowardsGoalIsRiskier scorer;
+  OneExpansionTowardsX t(scorer);
+  const PlanResult reference = t.plan();
+  t.options.failure_cost = FailureCost::kStayFloor;
+  const PlanResult floor = t.plan();
+  ASSERT_EQ(reference.steps.size(), 1u) << reference.message;
+  ASSERT_EQ(floor.steps.size(), 1u) << floor.message;
+  EXPECT_DOUBLE_EQ(floor.steps[0].p, reference.steps[0].p);
+  EXPECT_TRUE(floor.steps[0].predicted.isApprox(reference.steps[0].predicted));
+}
+
 // The same p for every action.
 class ConstantScorer : public Scorer {
  public:
@@ -527,7 +571,8 @@ TEST(Planner, AStartWithOnlyUnlikelyActionsKeepsThem) {
 }
 
 TEST(Planner, FailureCostNamesRoundTrip) {
-  for (const FailureCost c : {FailureCost::kReference, FailureCost::kStayPut}) {
+  for (const FailureCost c :
+       {FailureCost::kReference, FailureCost::kStayPut, FailureCost::kStayFloor}) {
     FailureCost back =
         c == FailureCost::kReference ? FailureCost::kStayPut : FailureCost::kReference;
     ASSERT_TRUE(parse_failure_cost(to_string(c), &back));
