@@ -280,16 +280,26 @@ TEST(Planner, ExpansionLimitGivesBestPartialPlan) {
   EXPECT_GT(r.steps[0].predicted.translation().x(), 0.01);
 }
 
-// p 0.5 for moves towards +x (the goal), 0.7 for every other move.
-class TowardsGoalIsRiskier : public Scorer {
+// One p for moves towards +x (where the goals of these tests lie), another for every other move.
+class TowardsXScorer : public Scorer {
  public:
-  std::string name() const override { return "towards-goal-is-riskier"; }
+  TowardsXScorer(double towards, double others) : towards_(towards), others_(others) {}
+  std::string name() const override { return "towards-x"; }
   ScoreResult score(const PlanningState& s, const std::vector<Action>& actions) override {
     ScoreResult r;
     for (const Action& a : actions)
-      r.p.push_back(a.subgoal.translation().x() > s.pose.translation().x() + 1e-9 ? 0.5 : 0.7);
+      r.p.push_back(a.subgoal.translation().x() > s.pose.translation().x() + 1e-9 ? towards_
+                                                                                  : others_);
     return r;
   }
+
+ private:
+  double towards_, others_;
+};
+
+// p 0.5 for moves towards the goal, 0.7 for every other move.
+struct TowardsGoalIsRiskier : TowardsXScorer {
+  TowardsGoalIsRiskier() : TowardsXScorer(0.5, 0.7) {}
 };
 
 // One expansion on the one-contact grid, the goal 30 cm along +x.
@@ -339,20 +349,10 @@ TEST(Planner, SmallerFailurePenaltyPrefersProgressOverLikelihood) {
 // less than any success leaves to do, so the least likely move is the cheapest: it takes a
 // p = 0.1 side step over the p = 0.9 step towards the goal. stay-floor charges a failure at
 // least the distance still to go from where it leaves the object, and takes the likely step.
-class TowardsGoalIsLikely : public Scorer {
- public:
-  std::string name() const override { return "towards-goal-is-likely"; }
-  ScoreResult score(const PlanningState& s, const std::vector<Action>& actions) override {
-    ScoreResult r;
-    for (const Action& a : actions)
-      r.p.push_back(a.subgoal.translation().x() > s.pose.translation().x() + 1e-9 ? 0.9 : 0.1);
-    return r;
-  }
-};
 
 TEST(Planner, StayFloorFailureCostTakesTheLikelyStepFarFromTheGoal) {
   GridGenerator gen(0.05, 1, false);
-  TowardsGoalIsLikely scorer;
+  TowardsXScorer scorer(0.9, 0.1);
   Fixture f(gen, scorer, make_pose({2.0, 0, 0.05}));
   PlannerOptions o;
   o.max_expansions = 1;
