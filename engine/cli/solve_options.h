@@ -56,6 +56,12 @@ inline void add_planning_budget_option(CLI::App& app, SolveRunOptions* o) {
       ->check(CLI::Range(0.01, 1e4));
 }
 
+inline std::vector<std::string> failure_cost_names() {
+  std::vector<std::string> names;
+  for (const FailureCost c : kFailureCosts) names.emplace_back(to_string(c));
+  return names;
+}
+
 inline void add_failure_cost_option(CLI::App& app, SolveRunOptions* o) {
   app.add_option_function<std::string>(
          "--failure-cost",
@@ -63,8 +69,7 @@ inline void add_failure_cost_option(CLI::App& app, SolveRunOptions* o) {
          "What the heuristic charges for an action that may fail: reference ((1-p)*1, "
          "the default), stay-put ((1-p)*(D(parent,goal)+D(parent,child))) or stay-floor "
          "((1-p)*max(X,D(parent,goal)), X = --failure-penalty)")
-      ->check(CLI::IsMember({to_string(FailureCost::kReference), to_string(FailureCost::kStayPut),
-                             to_string(FailureCost::kStayFloor)}));
+      ->check(CLI::IsMember(failure_cost_names()));
   app.add_option("--min-probability", o->min_probability,
                  "Actions the scorer gives a lower probability are not planned (default 0.05; 0 "
                  "keeps all, as the reference)")

@@ -46,8 +46,7 @@ const char* to_string(FailureCost c) {
 }
 
 bool parse_failure_cost(const std::string& s, FailureCost* out) {
-  for (const FailureCost c :
-       {FailureCost::kReference, FailureCost::kStayPut, FailureCost::kStayFloor})
+  for (const FailureCost c : kFailureCosts)
     if (s == to_string(c)) {
       *out = c;
       return true;

@@ -34,6 +34,8 @@ enum class FailureCost {
   // (suite100 task_058, 2026-12-25); near the goal it is the reference's.
   kStayFloor,
 };
+constexpr FailureCost kFailureCosts[] = {FailureCost::kReference, FailureCost::kStayPut,
+                                         FailureCost::kStayFloor};
 const char* to_string(FailureCost c);  // "reference", "stay-put", "stay-floor"
 bool parse_failure_cost(const std::string& s, FailureCost* out);  // false for unknown names
 

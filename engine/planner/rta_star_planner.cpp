@@ -4,7 +4,7 @@
 // (softmax sampling) and predicts where each leaves the object. Edge cost: D(parent, child)
 // (d + 0.5 theta); heuristic: p * D(child, goal) + (1 - p) * 1, with p the incoming action's
 // predicted probability (or, with FailureCost::kStayPut, (1 - p) * (D(parent, goal) + d), with
-// kStayFloor (1 - p) * max(1, D(parent, goal))),
+// kStayFloor (1 - p) * max(1, D(parent, goal)), 1 being PlannerOptions::failure_penalty),
 // plus PlannerOptions::stable_pose_penalty per topple still to do on each branch. The
 // search stops at the first expansion that generates a node passing the goal test, and returns
 // the path to the one of them with the smallest f. When the expansions or the time run out

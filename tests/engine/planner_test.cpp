@@ -349,7 +349,6 @@ TEST(Planner, SmallerFailurePenaltyPrefersProgressOverLikelihood) {
 // less than any success leaves to do, so the least likely move is the cheapest: it takes a
 // p = 0.1 side step over the p = 0.9 step towards the goal. stay-floor charges a failure at
 // least the distance still to go from where it leaves the object, and takes the likely step.
-
 TEST(Planner, StayFloorFailureCostTakesTheLikelyStepFarFromTheGoal) {
   GridGenerator gen(0.05, 1, false);
   TowardsXScorer scorer(0.9, 0.1);
@@ -571,8 +570,7 @@ TEST(Planner, AStartWithOnlyUnlikelyActionsKeepsThem) {
 }
 
 TEST(Planner, FailureCostNamesRoundTrip) {
-  for (const FailureCost c :
-       {FailureCost::kReference, FailureCost::kStayPut, FailureCost::kStayFloor}) {
+  for (const FailureCost c : kFailureCosts) {
     FailureCost back =
         c == FailureCost::kReference ? FailureCost::kStayPut : FailureCost::kReference;
     ASSERT_TRUE(parse_failure_cost(to_string(c), &back));
