@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "sim/ik.h"
 #include "sim/panda.h"
@@ -76,6 +77,44 @@ bool ik_line(const PlanningScene& scene, const IkOptions& ik, double max_jump,
       return false;
     }
     out->push_back(r.q);
+  }
+  return true;
+}
+
+bool joint_line(const PlanningScene& scene, const IkOptions& ik, double max_step, double max_detour,
+                const Eigen::VectorXd& q0, const Pose& T1, const ConfigurationFilter& accept,
+                std::vector<Eigen::VectorXd>* out, std::string* why) {
+  const int tcp = scene.tcp_link();
+  const IkResult r = solve_ik(*scene.model, scene.robot_base, tcp, T1, q0, q0, ik, accept);
+  if (!r.ok()) {
+    *why = "the end: " + r.message;
+    return false;
+  }
+  const int na = ik.num_dofs;
+  const double span = (r.q.head(na) - q0.head(na)).cwiseAbs().maxCoeff();
+  const int n = std::max(1, static_cast<int>(std::ceil(span / max_step)));
+  const Eigen::Vector3d p0 = scene.model->link_pose(scene.robot_base, q0, tcp).translation();
+  const double straight = (T1.translation() - p0).norm();
+  double path = 0;
+  Eigen::Vector3d last = p0;
+  out->assign(1, q0);
+  for (int k = 1; k <= n; ++k) {
+    Eigen::VectorXd q = q0;
+    q.head(na) += (static_cast<double>(k) / n) * (r.q.head(na) - q0.head(na));
+    if (accept && !accept(q)) {
+      *why = "waypoint " + std::to_string(k) + "/" + std::to_string(n) + " collides";
+      return false;
+    }
+    const Eigen::Vector3d p = scene.model->link_pose(scene.robot_base, q, tcp).translation();
+    path += (p - last).norm();
+    last = p;
+    out->push_back(q);
+  }
+  if (path > straight + max_detour) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "the hand would travel %.2f m for %.2f m", path, straight);
+    *why = buf;
+    return false;
   }
   return true;
 }

@@ -59,6 +59,17 @@ bool ik_line(const PlanningScene& scene, const IkOptions& ik, double max_jump,
              const ConfigurationFilter& accept, std::vector<Eigen::VectorXd>* out,
              std::string* why);
 
+// Joint waypoints of a straight line in joint space from q0 to an IK solution at T1 (seeded
+// from q0, then IkOptions::seeds starts; `accept` vetoes solutions), at most `max_step` rad apart
+// on every joint, each vetted by `accept`. Where the TCP line of ik_line leaves the arm's reach
+// half-way (a hand turned by 90 degrees while it moves), the joint line between two reachable
+// ends often stays clear. The TCP's path may be at most max_detour longer than the straight
+// line between the ends (a joint line can swing the hand far out and back). False (with `why`)
+// when no accepted IK solution exists at T1, a waypoint is vetoed or the detour is longer.
+bool joint_line(const PlanningScene& scene, const IkOptions& ik, double max_step, double max_detour,
+                const Eigen::VectorXd& q0, const Pose& T1, const ConfigurationFilter& accept,
+                std::vector<Eigen::VectorXd>* out, std::string* why);
+
 // Plans the TCP to the first of `goals` that is reachable and collision-free through the
 // shelf's open front: IK at the goal (`accept_goal`, if given, vetoes further), a straight line
 // in from SkillOptions::entry_clearance in front of the opening, and a collision-free joint move

@@ -184,9 +184,21 @@ struct PickPlaceMotionPlanner::Impl {
     const Accept carry = carry_check(g);
     std::string w;
     const Pose lift0 = lifted(scene.object_pose * g.object_T_tcp);
+    plan->joint_space_transfer = false;
     if (!ik_line(scene, o.ik, jump, plan->lift.back(), lift0, above1, carry, &plan->transfer, &w)) {
-      *why = "transfer: " + w;
-      return false;
+      // A placement in another stable pose turns the hand by 90 degrees on the way, and the
+      // straight TCP line between two reachable ends often leaves the arm's reach half-way.
+      std::string wj;
+      const bool turns = rotation_angle(lift0.linear().transpose() * above1.linear()) >=
+                         pp.transfer_joint_space_turn;
+      if (!pp.joint_space_transfer || !turns ||
+          !joint_line(scene, o.ik, pp.transfer_joint_step, pp.transfer_max_detour,
+                      plan->lift.back(), above1, carry, &plan->transfer, &wj)) {
+        *why =
+            "transfer: " + w + (pp.joint_space_transfer && turns ? "; in joint space: " + wj : "");
+        return false;
+      }
+      plan->joint_space_transfer = true;
     }
     if (!ik_line(scene, o.ik, jump, plan->transfer.back(), above1, G1, carry, &plan->lower, &w)) {
       *why = "placing: " + w;
@@ -315,6 +327,7 @@ Outcome execute_pick_place(World& world, const PickPlaceParameter& p, const Skil
   }
   const PickPlaceMotion* plan = &motion;
   rep.grasp = plan->grasp;
+  rep.joint_space_transfer = plan->joint_space_transfer;
 
   // Monitoring after every step: the time limit, and the grasp while the object is carried.
   bool holding = false;

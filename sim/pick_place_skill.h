@@ -56,8 +56,22 @@ struct PickPlaceOptions {
   double lost_contact_time = 0.05;       // s
   double carried_object_margin = 0.005;  // m, carried object to the shelf walls (planning)
   double max_joint_jump = 0.2;           // rad between neighbouring 1 cm waypoints (IK continuity)
-  double time_limit = 30;                // s of simulated time for the whole skill
-  GraspOptions grasps;                   // max_width is taken from SkillOptions::max_grasp_width
+  // When the straight TCP line of the transfer fails (IK lost half-way: typically a placement in
+  // another stable pose, where the hand turns by 90 degrees), carry along a straight line in
+  // joint space to an IK solution above the placement instead, every waypoint collision-checked
+  // with the object in the hand. Only for transfers that turn the hand by at least
+  // transfer_joint_space_turn: tried on every refused transfer, its IK and checks doubled the
+  // generator's time (suite100 task_054: 200 -> 460 ms per state) for few new parameters.
+  // Waypoints at most transfer_joint_step apart on every joint (follow_waypoints gives each at
+  // least 0.02 s: joints turn at most 0.5 rad/s); the hand may travel at most
+  // transfer_max_detour further than the straight line (a joint line that swings the hand out
+  // and back swings the object too: it was flung off the shelf).
+  bool joint_space_transfer = true;
+  double transfer_joint_space_turn = 60.0 * M_PI / 180;  // rad
+  double transfer_joint_step = 0.01;                     // rad
+  double transfer_max_detour = 0.15;                     // m
+  double time_limit = 30;                                // s of simulated time for the whole skill
+  GraspOptions grasps;  // max_width is taken from SkillOptions::max_grasp_width
 };
 
 // The whole pick-and-place motion, planned without moving (what execute_pick_place runs).
@@ -68,6 +82,7 @@ struct PickPlaceMotion {
   int grasps_tried = 0;
   ApproachPlan approach;                                                 // to the pre-grasp pose
   std::vector<Eigen::VectorXd> descend, lift, transfer, lower, retreat;  // joint waypoints
+  bool joint_space_transfer = false;  // the transfer is a joint-space line, not a TCP line
 };
 
 // Plans for one scene and many parameters (the collision checker at the start pose is built
@@ -100,9 +115,10 @@ PickPlaceMotion plan_pick_place(const PlanningScene& scene, const PickPlaceParam
 
 // What the skill chose, for reports.
 struct PickPlaceReport {
-  std::optional<Grasp> grasp;  // the grasp that was executed (planned)
-  int grasps_tried = 0;        // candidates planned until one worked
-  double grip_width = 0;       // m, finger opening measured after the squeeze
+  std::optional<Grasp> grasp;         // the grasp that was executed (planned)
+  int grasps_tried = 0;               // candidates planned until one worked
+  double grip_width = 0;              // m, finger opening measured after the squeeze
+  bool joint_space_transfer = false;  // carried along a joint-space line (PickPlaceMotion)
 };
 
 // Runs in `world` from its current state. `log` and `report` may be null.

@@ -130,9 +130,11 @@ class ExecuteCommand : public Command {
       extra["grasp"] = report.grasp ? nlohmann::json(report.grasp->label) : nlohmann::json();
       extra["grasps_tried"] = report.grasps_tried;
       extra["grip_width_m"] = report.grip_width;
-      std::printf("grasp          %s (%d tried), grip %.1f mm\n",
+      extra["joint_space_transfer"] = report.joint_space_transfer;
+      std::printf("grasp          %s (%d tried), grip %.1f mm%s\n",
                   report.grasp ? report.grasp->label.c_str() : "none", report.grasps_tried,
-                  1e3 * report.grip_width);
+                  1e3 * report.grip_width,
+                  report.joint_space_transfer ? ", carried along a joint-space line" : "");
     }
     std::printf("skill          %s  %s\n", skill_.c_str(), label.c_str());
     std::printf("status         %s  %s\n", to_string(out.status), out.message.c_str());

@@ -84,7 +84,10 @@ std::string generator_json(const GenDataOptions& options);
 // (SkillOptions::topple_follow_fraction 0.5) and the Cartesian controller is soft in rotation
 // during topples (topple_rotation_stiffness 10 N m/rad), which changes the topple parameters
 // and their labels.
-inline constexpr int kGenDataBehaviour = 13;
+// 14: a pick-and-place transfer that turns the hand by 60 deg or more may go along a straight
+// joint-space line where the straight TCP line loses IK (PickPlaceOptions::joint_space_transfer),
+// which adds a few placements in other stable poses. HFVC parameters and labels are unchanged.
+inline constexpr int kGenDataBehaviour = 14;
 
 struct ShardRange {
   uint32_t index = 0, count = 1;

@@ -13,7 +13,8 @@ int shard_behaviour(const std::string& generator_json) {
 }
 
 bool hfvc_label_current(int behaviour, const std::string& type) {
-  static_assert(kGenDataBehaviour == 13,
+  // 14 changed pick-and-place only.
+  static_assert(kGenDataBehaviour == 14,
                 "a new gen-data behaviour: say here whether it changes HFVC labels");
   if (behaviour < 11) return false;
   if (behaviour < 13 && type.find("topple") != std::string::npos) return false;

@@ -25,6 +25,8 @@ TEST(LabelHistory, TopplesBefore13AndEverythingBefore11AreStale) {
   EXPECT_FALSE(hfvc_label_current(12, "top_topple"));
   EXPECT_FALSE(hfvc_label_current(12, "side_topple"));
   EXPECT_TRUE(hfvc_label_current(13, "side_topple"));
+  EXPECT_TRUE(hfvc_label_current(13, "top_slide"));  // 14 changed pick-and-place only
+  EXPECT_TRUE(hfvc_label_current(14, "top_topple"));
   EXPECT_TRUE(hfvc_label_current(kGenDataBehaviour, "front_topple"));
   EXPECT_FALSE(hfvc_label_current(kGenDataBehaviour + 1, "front_push"));  // a newer generator
   EXPECT_FALSE(hfvc_label_current(-1, "front_push"));                     // unknown

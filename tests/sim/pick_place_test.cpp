@@ -10,6 +10,7 @@
 #include "geometry/scene.h"
 #include "shelfplan/source_dir.h"
 #include "sim/grasp.h"
+#include "sim/motion_planning.h"
 #include "sim/panda.h"
 #include "sim/pick_place_skill.h"
 #include "sim/skill_parameters.h"
@@ -490,6 +491,76 @@ TEST(PickPlaceSkill, PickThenPlacePlanIsTheWholePlan) {
     }
   }
   EXPECT_GT(feasible, 0);
+}
+
+}  // namespace
+}  // namespace shelfplan
+
+namespace shelfplan {
+namespace {
+
+// A 36 x 137 x 83 mm box (a perceived mustard bottle) lying in the middle of a back-wall shelf,
+// from the default base: stood up on its end at the left front, gripped from above across its
+// 36 mm, the hand turns a quarter turn while it carries. The straight TCP line of that transfer
+// loses IK near its end; the straight joint-space line between its two ends does not.
+struct StandUp {
+  WorldSpec spec;
+  Pose placement;
+  Grasp grasp;
+};
+
+StandUp stand_up_scene() {
+  StandUp s;
+  s.spec = middle_spec();
+  s.spec.robot_base = Pose::Identity();
+  s.spec.robot_base.translation() << -0.60, 0, -0.40;
+  s.spec.shelf.type = "back";
+  s.spec.shelf.walls = walls_of_type("back");
+  s.spec.object.primitive = Primitive::cuboid(0.0356, 0.1367, 0.0827);
+  s.spec.object_pose =
+      placement_pose(s.spec.object.primitive, Placement{{-0.0275, -0.1405}, 0.0, "z-"});
+  s.placement = placement_pose(s.spec.object.primitive, Placement{{-0.16, 0.13}, 0.0, "y+"});
+  GraspOptions go;
+  go.max_width = SkillOptions{}.max_grasp_width;
+  for (const Grasp& g : antipodal_grasps(s.spec.object.primitive, go))
+    if (g.label == "close +x, approach -z, offset 0.000") s.grasp = g;
+  return s;
+}
+
+TEST(PickPlaceSkill, StandsABoxUpAlongAJointSpaceLineWhereTheHandLineFails) {
+  const StandUp s = stand_up_scene();
+  ASSERT_FALSE(s.grasp.label.empty());
+  World world(s.spec);
+  PickPlaceParameter p;
+  p.grasp = s.grasp;
+  p.placement = s.placement;
+  PickPlaceOptions tcp_line_only;
+  tcp_line_only.joint_space_transfer = false;
+  const PickPlaceMotion refused =
+      PickPlaceMotionPlanner(planning_scene(world), SkillOptions{}, tcp_line_only).plan(p);
+  EXPECT_FALSE(refused.feasible);
+  EXPECT_NE(refused.message.find("transfer"), std::string::npos) << refused.message;
+
+  const PickPlaceOptions pp;
+  const PickPlaceMotion plan =
+      PickPlaceMotionPlanner(planning_scene(world), SkillOptions{}).plan(p);
+  ASSERT_TRUE(plan.feasible) << plan.message;
+  EXPECT_TRUE(plan.joint_space_transfer);
+  for (size_t k = 1; k < plan.transfer.size(); ++k)
+    EXPECT_LE((plan.transfer[k] - plan.transfer[k - 1]).head(panda::kArmDofs).cwiseAbs().maxCoeff(),
+              pp.transfer_joint_step + 1e-9);
+
+  // In Bullet: the box ends standing on its end where it was placed, carried by friction.
+  PickPlaceReport report;
+  const Outcome out = execute_pick_place(world, p, SkillOptions{}, pp, nullptr, &report);
+  EXPECT_EQ(out.status, ExecutionStatus::kCompleted) << out.message;
+  EXPECT_TRUE(out.faults.empty()) << out.message;
+  EXPECT_TRUE(report.joint_space_transfer);
+  EXPECT_TRUE(out.preconditions_satisfied);
+  EXPECT_LT(out.add_to_subgoal, 0.01);
+  EXPECT_LT(rotation_angle(out.reached_pose.linear().transpose() * s.placement.linear()),
+            5.0 * M_PI / 180);
+  EXPECT_NEAR(out.reached_pose.translation().z(), 0.1367 / 2, 0.003);  // on its end
 }
 
 }  // namespace
