@@ -85,7 +85,11 @@ bool joint_line(const PlanningScene& scene, const IkOptions& ik, double max_step
                 const Eigen::VectorXd& q0, const Pose& T1, const ConfigurationFilter& accept,
                 std::vector<Eigen::VectorXd>* out, std::string* why) {
   const int tcp = scene.tcp_link();
-  const IkResult r = solve_ik(*scene.model, scene.robot_base, tcp, T1, q0, q0, ik, accept);
+  // Generators call this for every refused transfer: give up early on unreachable ends.
+  IkOptions few = ik;
+  few.seeds = std::min(ik.seeds, 4);
+  few.abandon_stalled_starts = true;
+  const IkResult r = solve_ik(*scene.model, scene.robot_base, tcp, T1, q0, q0, few, accept);
   if (!r.ok()) {
     *why = "the end: " + r.message;
     return false;
