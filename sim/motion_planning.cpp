@@ -112,13 +112,14 @@ bool joint_line(const PlanningScene& scene, const IkOptions& ik, double max_step
     const Eigen::Vector3d p = scene.model->link_pose(scene.robot_base, q, tcp).translation();
     path += (p - last).norm();
     last = p;
+    if (path > straight + max_detour) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "the hand would travel over %.2f m for %.2f m", path,
+                    straight);
+      *why = buf;
+      return false;
+    }
     out->push_back(q);
-  }
-  if (path > straight + max_detour) {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "the hand would travel %.2f m for %.2f m", path, straight);
-    *why = buf;
-    return false;
   }
   return true;
 }

@@ -60,9 +60,9 @@ bool ik_line(const PlanningScene& scene, const IkOptions& ik, double max_jump,
              std::string* why);
 
 // Joint waypoints of a straight line in joint space from q0 to an IK solution at T1 (seeded
-// from q0, then IkOptions::seeds starts; `accept` vetoes solutions), at most `max_step` rad apart
-// on every joint, each vetted by `accept`. Where the TCP line of ik_line leaves the arm's reach
-// half-way (a hand turned by 90 degrees while it moves), the joint line between two reachable
+// from q0, at most 4 starts, stalled ones given up; `accept` vetoes solutions), `max_step` rad
+// apart on every joint, each vetted by `accept`. Where the TCP line of ik_line leaves the arm's
+// reach half-way (a hand turned by 90 degrees while it moves), the joint line between two reachable
 // ends often stays clear. The TCP's path may be at most max_detour longer than the straight
 // line between the ends (a joint line can swing the hand far out and back). False (with `why`)
 // when no accepted IK solution exists at T1, a waypoint is vetoed or the detour is longer.
