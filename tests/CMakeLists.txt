@@ -29,6 +29,9 @@ add_test(NAME cli.params_execute_roundtrip COMMAND ${CMAKE_COMMAND}
 add_test(NAME cli.eval_seed COMMAND ${CMAKE_COMMAND}
   -DEXE=$<TARGET_FILE:shelfplan> -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/engine/cli_eval_seed.cmake)
+add_test(NAME cli.ensemble COMMAND ${CMAKE_COMMAND}
+  -DEXE=$<TARGET_FILE:shelfplan> -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/engine/cli_ensemble.cmake)
 add_test(NAME cli.calibrate COMMAND ${CMAKE_COMMAND}
   -DEXE=$<TARGET_FILE:shelfplan> -DOUT=${CMAKE_CURRENT_BINARY_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/engine/cli_calibrate.cmake)

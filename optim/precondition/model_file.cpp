@@ -130,6 +130,53 @@ ModelResult parse_header(const std::string& path, const std::string& text, Model
   return {};
 }
 
+std::string record_bytes(const ModelRecord& record) {
+  const std::string header = header_text(record.info);
+  std::string bytes(kModelFileMagic, sizeof kModelFileMagic);
+  put<uint32_t>(&bytes, kModelFileVersion);
+  put<uint32_t>(&bytes, static_cast<uint32_t>(header.size()));
+  put<uint64_t>(&bytes, record.weights.size());
+  bytes += header;
+  bytes += record.weights;
+  put<uint64_t>(&bytes, fnv1a64(bytes.data(), bytes.size()));
+  return bytes;
+}
+
+// The record at `at` of `bytes` (the whole file); `*end` receives where it ends.
+ModelResult read_record(const std::string& path, const std::string& bytes, size_t at,
+                        ModelRecord* record, size_t* end) {
+  const std::string member = at == 0 ? "" : "member at byte " + std::to_string(at) + ": ";
+  const size_t left = bytes.size() - at;
+  if (left < sizeof kModelFileMagic ||
+      std::memcmp(bytes.data() + at, kModelFileMagic, sizeof kModelFileMagic) != 0)
+    return at == 0 ? fail(ModelStatus::kBadMagic, path,
+                          "not a shelfplan precondition model (bad magic)")
+                   : fail(ModelStatus::kBadChecksum, path,
+                          std::to_string(left) + " unexpected bytes after the checksum");
+  if (left < kFixedHeader + 8)
+    return fail(ModelStatus::kTruncated, path,
+                member + "truncated: " + std::to_string(left) + " bytes");
+  const uint32_t version = get<uint32_t>(bytes, at + 8);
+  if (version != kModelFileVersion)
+    return fail(ModelStatus::kBadVersion, path,
+                member + "format version " + std::to_string(version) + ", this build reads " +
+                    std::to_string(kModelFileVersion));
+  const uint64_t h = get<uint32_t>(bytes, at + 12), w = get<uint64_t>(bytes, at + 16);
+  const uint64_t want = kFixedHeader + h + w + 8;
+  if (h > left || w > left || left < want)
+    return fail(ModelStatus::kTruncated, path,
+                member + "truncated: " + std::to_string(left) + " bytes, the header announces " +
+                    std::to_string(want));
+  if (get<uint64_t>(bytes, at + want - 8) != fnv1a64(bytes.data() + at, want - 8))
+    return fail(ModelStatus::kBadChecksum, path,
+                member + "checksum mismatch (the file was altered)");
+  ModelResult r = parse_header(path, bytes.substr(at + kFixedHeader, h), &record->info);
+  if (!r.ok()) return r;
+  record->weights = bytes.substr(at + kFixedHeader + h, w);
+  *end = at + want;
+  return {};
+}
+
 }  // namespace
 
 uint64_t fnv1a64(const char* data, size_t size) {
@@ -141,16 +188,9 @@ uint64_t fnv1a64(const char* data, size_t size) {
   return h;
 }
 
-ModelResult write_model_file(const std::string& path, const ModelInfo& info,
-                             const std::string& weights) {
-  const std::string header = header_text(info);
-  std::string bytes(kModelFileMagic, sizeof kModelFileMagic);
-  put<uint32_t>(&bytes, kModelFileVersion);
-  put<uint32_t>(&bytes, static_cast<uint32_t>(header.size()));
-  put<uint64_t>(&bytes, weights.size());
-  bytes += header;
-  bytes += weights;
-  put<uint64_t>(&bytes, fnv1a64(bytes.data(), bytes.size()));
+ModelResult write_model_file(const std::string& path, const std::vector<ModelRecord>& records) {
+  std::string bytes;
+  for (const ModelRecord& r : records) bytes += record_bytes(r);
   const std::string tmp = path + ".tmp" + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary);
@@ -171,38 +211,24 @@ ModelResult write_model_file(const std::string& path, const ModelInfo& info,
   return {};
 }
 
-ModelResult read_model_file(const std::string& path, ModelInfo* info, std::string* weights) {
+ModelResult read_model_file(const std::string& path, std::vector<ModelRecord>* records) {
+  records->clear();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     return fail(ModelStatus::kMissing, path, "no such model file");
   std::ifstream in(path, std::ios::binary);
   if (!in) return fail(ModelStatus::kMissing, path, "cannot open");
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (bytes.size() < sizeof kModelFileMagic ||
-      std::memcmp(bytes.data(), kModelFileMagic, sizeof kModelFileMagic) != 0)
-    return fail(ModelStatus::kBadMagic, path, "not a shelfplan precondition model (bad magic)");
-  if (bytes.size() < kFixedHeader + 8)
-    return fail(ModelStatus::kTruncated, path,
-                "truncated: " + std::to_string(bytes.size()) + " bytes");
-  const uint32_t version = get<uint32_t>(bytes, 8);
-  if (version != kModelFileVersion)
-    return fail(ModelStatus::kBadVersion, path,
-                "format version " + std::to_string(version) + ", this build reads " +
-                    std::to_string(kModelFileVersion));
-  const uint64_t h = get<uint32_t>(bytes, 12), w = get<uint64_t>(bytes, 16);
-  const uint64_t want = kFixedHeader + h + w + 8;
-  if (h > bytes.size() || w > bytes.size() || bytes.size() < want)
-    return fail(ModelStatus::kTruncated, path,
-                "truncated: " + std::to_string(bytes.size()) + " bytes, the header announces " +
-                    std::to_string(want));
-  if (bytes.size() > want)
-    return fail(ModelStatus::kBadChecksum, path,
-                std::to_string(bytes.size() - want) + " unexpected bytes after the checksum");
-  if (get<uint64_t>(bytes, want - 8) != fnv1a64(bytes.data(), want - 8))
-    return fail(ModelStatus::kBadChecksum, path, "checksum mismatch (the file was altered)");
-  ModelResult r = parse_header(path, bytes.substr(kFixedHeader, h), info);
-  if (!r.ok()) return r;
-  *weights = bytes.substr(kFixedHeader + h, w);
+  size_t at = 0;
+  do {
+    ModelRecord record;
+    const ModelResult r = read_record(path, bytes, at, &record, &at);
+    if (!r.ok()) {
+      records->clear();
+      return r;
+    }
+    records->push_back(std::move(record));
+  } while (at < bytes.size());
   return {};
 }
 

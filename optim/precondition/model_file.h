@@ -10,10 +10,12 @@
 //   24      H     header: JSON (variant, sizes, feature constants, normalisation, threshold,
 //                 calibration, trained_on)
 //   24+H    W     weights: torch::save archive of the network's parameters
-//   24+H+W  8     FNV-1a 64 checksum of every byte before it
+//   24+H+W  8     FNV-1a 64 checksum of every byte of the record before it
 //
-// Documented in docs/learning.md.
+// An ensemble is several such records back to back, one per member (a file of one record is a
+// single model, as every file was before ensembles). Documented in docs/learning.md.
 #include <string>
+#include <vector>
 
 #include "optim/precondition/precondition_model.h"
 
@@ -22,11 +24,16 @@ namespace shelfplan::precondition {
 inline constexpr char kModelFileMagic[8] = {'S', 'H', 'P', 'L', 'P', 'R', 'E', 'C'};
 inline constexpr uint32_t kModelFileVersion = 1;
 
-// Writes through a temporary file and a rename.
-ModelResult write_model_file(const std::string& path, const ModelInfo& info,
-                             const std::string& weights);
-// Reads and checks everything but the weights themselves (torch checks those on load).
-ModelResult read_model_file(const std::string& path, ModelInfo* info, std::string* weights);
+// One member of a model file: its header and its torch weights.
+struct ModelRecord {
+  ModelInfo info;
+  std::string weights;
+};
+
+// Writes every record through a temporary file and a rename.
+ModelResult write_model_file(const std::string& path, const std::vector<ModelRecord>& records);
+// Reads and checks every record but the weights themselves (torch checks those on load).
+ModelResult read_model_file(const std::string& path, std::vector<ModelRecord>* records);
 
 uint64_t fnv1a64(const char* data, size_t size);
 

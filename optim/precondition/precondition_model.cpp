@@ -164,10 +164,14 @@ torch::Tensor PreconditionModel::Impl::param_tensor(
 
 torch::Tensor PreconditionModel::Impl::raw(const StateCloud& state,
                                            const std::vector<HfvcParameter>& params) const {
-  const EncodedState e = encode_state(state, info.sizes, kScoreSeed);
+  return raw(encode_state(state, info.sizes, kScoreSeed), state.object_pose, params);
+}
+
+torch::Tensor PreconditionModel::Impl::raw(const EncodedState& e, const Pose& object_pose,
+                                           const std::vector<HfvcParameter>& params) const {
   const CloudTensors obj = stack_clouds({&e.object}), env = stack_clouds({&e.environment});
   const torch::Tensor ge = net->encode_environment(env);  // once per state
-  const torch::Tensor all = param_tensor(state.object_pose, params);
+  const torch::Tensor all = param_tensor(object_pose, params);
   // Chunks of parameters keep the per-point tensors small (cache-sized, no page faults).
   std::vector<torch::Tensor> out;
   for (int64_t begin = 0; begin < all.size(0); begin += kScoreChunk)
@@ -216,39 +220,72 @@ PreconditionModel::PreconditionModel() = default;
 PreconditionModel::~PreconditionModel() = default;
 PreconditionModel::PreconditionModel(PreconditionModel&&) noexcept = default;
 PreconditionModel& PreconditionModel::operator=(PreconditionModel&&) noexcept = default;
-PreconditionModel::PreconditionModel(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+PreconditionModel::PreconditionModel(std::unique_ptr<Impl> impl) {
+  members_.push_back(std::move(impl));
+}
 
-bool PreconditionModel::loaded() const { return impl_ != nullptr; }
+bool PreconditionModel::loaded() const { return !members_.empty(); }
+
+int PreconditionModel::members() const { return static_cast<int>(members_.size()); }
 
 const ModelInfo& PreconditionModel::info() const {
   static const ModelInfo kNone;
-  return impl_ ? impl_->info : kNone;
+  return members_.empty() ? kNone : members_.front()->info;
 }
 
 void PreconditionModel::set_threads(int threads) { torch::set_num_threads(std::max(1, threads)); }
 
 ModelResult PreconditionModel::load(const std::string& path) {
-  impl_.reset();
-  ModelInfo info;
-  std::string weights;
-  ModelResult r = read_model_file(path, &info, &weights);
+  members_.clear();
+  std::vector<ModelRecord> records;
+  ModelResult r = read_model_file(path, &records);
   if (!r.ok()) return r;
-  auto impl = std::make_unique<Impl>(info);
-  r = impl->load_weights(weights, path);
-  if (!r.ok()) return r;
-  impl_ = std::move(impl);
+  std::vector<std::unique_ptr<Impl>> members;
+  for (const ModelRecord& record : records) {
+    if (record.info.variant != records.front().info.variant)
+      return {ModelStatus::kIncompatible, path + ": an ensemble of " +
+                                              to_string(records.front().info.variant) + " and " +
+                                              to_string(record.info.variant) + " members"};
+    auto impl = std::make_unique<Impl>(record.info);
+    r = impl->load_weights(record.weights, path);
+    if (!r.ok()) return r;
+    members.push_back(std::move(impl));
+  }
+  members_ = std::move(members);
   return {};
 }
 
 ModelResult PreconditionModel::save(const std::string& path) const {
-  if (!impl_) return {ModelStatus::kNotLoaded, "save: no model"};
-  return write_model_file(path, impl_->info, impl_->weights());
+  if (members_.empty()) return {ModelStatus::kNotLoaded, "save: no model"};
+  std::vector<ModelRecord> records;
+  for (const auto& m : members_) records.push_back({m->info, m->weights()});
+  return write_model_file(path, records);
+}
+
+ModelResult PreconditionModel::ensemble(std::vector<PreconditionModel> models,
+                                        PreconditionModel* out) {
+  if (models.empty()) return {ModelStatus::kNotLoaded, "ensemble: no models"};
+  double threshold = 0;
+  for (const PreconditionModel& m : models) {
+    if (!m.loaded()) return {ModelStatus::kNotLoaded, "ensemble: a model is not loaded"};
+    if (m.info().variant != models.front().info().variant)
+      return {ModelStatus::kIncompatible, std::string("ensemble: ") +
+                                              to_string(models.front().info().variant) + " and " +
+                                              to_string(m.info().variant) + " models"};
+    threshold += m.info().threshold / static_cast<double>(models.size());
+  }
+  PreconditionModel e;
+  for (PreconditionModel& m : models)
+    for (auto& member : m.members_) e.members_.push_back(std::move(member));
+  e.members_.front()->info.threshold = threshold;
+  *out = std::move(e);
+  return {};
 }
 
 ScoreResult PreconditionModel::score(const StateCloud& state,
                                      const std::vector<HfvcParameter>& params) const {
   ScoreResult r;
-  if (!impl_) return {ModelStatus::kNotLoaded, "score: no model loaded", {}, {}};
+  if (members_.empty()) return {ModelStatus::kNotLoaded, "score: no model loaded", {}, {}};
   const std::string bad = check_state(state);
   if (!bad.empty()) return {ModelStatus::kBadInput, "score: " + bad, {}, {}};
   if (params.empty()) return r;
@@ -257,17 +294,28 @@ ScoreResult PreconditionModel::score(const StateCloud& state,
         !(p.contact_normal.norm() > 0))
       return {
           ModelStatus::kBadInput, "score: a parameter is not finite or has a zero normal", {}, {}};
-  const ModelInfo& info = impl_->info;
   torch::InferenceMode guard;
-  const torch::Tensor out = impl_->raw(state, params);
-  const torch::Tensor p =
-      torch::sigmoid(out.select(1, 0).to(torch::kDouble) * info.calibration_a + info.calibration_b)
-          .contiguous();
+  const int64_t B = static_cast<int64_t>(params.size());
+  torch::Tensor p = torch::zeros({B}, torch::kDouble), delta = torch::zeros({B, 6});
+  // Members of one size share the subsampled, grouped state (the costly part of the encoding).
+  std::unique_ptr<EncodedState> encoded;
+  const ModelSizes* encoded_sizes = nullptr;
+  for (const auto& m : members_) {
+    if (!encoded_sizes || !(m->info.sizes == *encoded_sizes)) {
+      encoded = std::make_unique<EncodedState>(encode_state(state, m->info.sizes, kScoreSeed));
+      encoded_sizes = &m->info.sizes;
+    }
+    const torch::Tensor out = m->raw(*encoded, state.object_pose, params);
+    p += out.select(1, 0).to(torch::kDouble) * m->info.calibration_a + m->info.calibration_b;
+    if (m->info.variant == ModelVariant::kDyn) delta += out.slice(1, 1, 7);
+  }
+  const double n = static_cast<double>(members_.size());
+  p = torch::sigmoid(p / n).contiguous();
   r.p.assign(p.data_ptr<double>(), p.data_ptr<double>() + p.numel());
-  if (info.variant == ModelVariant::kDyn) {
-    const torch::Tensor d = out.slice(1, 1, 7).contiguous();
-    for (size_t i = 0; i < params.size(); ++i)
-      r.reached.push_back(dyn_reached_pose(params[i].subgoal, d[i].data_ptr<float>()));
+  if (info().variant == ModelVariant::kDyn) {
+    delta = (delta / n).contiguous();
+    for (int64_t i = 0; i < B; ++i)
+      r.reached.push_back(dyn_reached_pose(params[i].subgoal, delta[i].data_ptr<float>()));
   }
   return r;
 }

@@ -85,9 +85,19 @@ class PreconditionModel {
   // Writes through a temporary name and a rename.
   ModelResult save(const std::string& path) const;
   bool loaded() const;
+  // The first member's header; its threshold is the ensemble's.
   const ModelInfo& info() const;
+  // Networks whose scores are averaged: 1 for a trained model, more for an ensemble.
+  int members() const;
 
-  // p for every parameter of one state, in one batched forward pass.
+  // An ensemble of `models` (each loaded, one variant): score() gives sigmoid of the mean of the
+  // members' calibrated logits (dyn: and the reached pose from the mean of their predicted
+  // deltas), and the decision threshold is the mean of the models'. The mean of probabilities
+  // was measured too: less sharp than its members (ECE 0.053 against 0.049 for three seeds on
+  // data/test3, docs/learning.md), so logits.
+  static ModelResult ensemble(std::vector<PreconditionModel> models, PreconditionModel* out);
+
+  // p for every parameter of one state, in one batched forward pass per member.
   ScoreResult score(const StateCloud& state, const std::vector<HfvcParameter>& params) const;
 
   // Threads torch may use (default 1: the planner and gen-data run several processes).
@@ -96,10 +106,10 @@ class PreconditionModel {
   // Internal: the trainer builds models through this (defined in the torch translation units).
   struct Impl;
   explicit PreconditionModel(std::unique_ptr<Impl> impl);
-  Impl& impl() const { return *impl_; }
+  Impl& impl() const { return *members_.front(); }  // the first member: what training trains
 
  private:
-  std::unique_ptr<Impl> impl_;
+  std::vector<std::unique_ptr<Impl>> members_;
 };
 
 // The shipped model, the default of every --model option.

@@ -75,6 +75,9 @@ struct PreconditionModel::Impl {
   // The network's outputs (B x outputs(), uncalibrated) for all parameters of one state, as
   // score() computes them: the state subsampled with the fixed scoring seed.
   torch::Tensor raw(const StateCloud& state, const std::vector<HfvcParameter>& params) const;
+  // The same from a state already encoded with this member's sizes and the scoring seed.
+  torch::Tensor raw(const EncodedState& encoded, const Pose& object_pose,
+                    const std::vector<HfvcParameter>& params) const;
   std::string weights() const;  // torch::save of the network
   ModelResult load_weights(const std::string& bytes, const std::string& path);
 };

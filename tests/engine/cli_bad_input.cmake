@@ -150,6 +150,15 @@ expect(2 "--loss-png: exists and is a symbolic link" train --data ${nothing} --o
 file(CREATE_LINK ${dir}/target.json ${dir}/lossy_loss.png SYMBOLIC)  # the default loss curve
 expect(2 "--loss-png: exists and is a symbolic link" train --data ${nothing} --out ${dir}/lossy.spm)
 expect(2 "--png: .* not a directory" eval-model --data ${nothing} --png ${not_a_dir})
+# ensemble: a missing or non-model member names the file and writes nothing; one model is none.
+set(shipped ${SRC}/models/hfvc_precondition.spm)
+expect(2 "no_such.spm.*no such model file" ensemble ${shipped} ${dir}/no_such.spm --out ${dir}/e.spm)
+expect(2 "task.yaml|demo.yaml.*bad magic" ensemble ${shipped} ${task} --out ${dir}/e.spm)
+expect(2 "" ensemble ${shipped} --out ${dir}/e.spm)
+expect(2 "--out: .* not a directory" ensemble ${shipped} ${shipped} --out ${not_a_dir})
+if(EXISTS ${dir}/e.spm)
+  message(FATAL_ERROR "a failed ensemble wrote its --out file")
+endif()
 expect(2 "--out: .* not a directory" suite --count 1 --out ${not_a_dir})
 expect(2 "--markdown: exists and is a symbolic link" eval ${nothing} --markdown ${dir}/link.json)
 expect(2 "--runs: .* not a directory" eval ${nothing} --runs ${not_a_dir})
