@@ -4,10 +4,9 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
 #include "optim/precondition/trainer.h"
+#include "tests/precondition/file_bytes.h"
 #include "tests/precondition/synthetic_set.h"
 #include "tests/scratch_path.h"
 
@@ -29,15 +28,8 @@ PreconditionModel tiny_model(const TrainingSet& set, ModelVariant variant, uint6
 
 double logit(double p) { return std::log(p / (1 - p)); }
 
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-void write_all(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary)
-      .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-}
+using testing::read_all;
+using testing::write_all;
 
 class EnsembleTest : public ::testing::Test {
  protected:

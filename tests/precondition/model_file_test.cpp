@@ -2,26 +2,18 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
 #include "optim/precondition/model_file.h"
 #include "optim/precondition/trainer.h"
+#include "tests/precondition/file_bytes.h"
 #include "tests/precondition/synthetic_set.h"
 #include "tests/scratch_path.h"
 
 namespace shelfplan::precondition {
 namespace {
 
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-void write_all(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary)
-      .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-}
+using testing::read_all;
+using testing::write_all;
 
 // Rewrites the checksum so that only the change under test is wrong.
 std::string reseal(std::string bytes) {
