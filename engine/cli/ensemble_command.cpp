@@ -1,5 +1,5 @@
-// `shelfplan ensemble --out OUT MODEL MODEL...`: one model file whose score is the mean of the
-// given models' calibrated p (optim/precondition/precondition_model.h). The models are
+// `shelfplan ensemble --out OUT MODEL MODEL...`: one model file whose p is sigmoid of the mean
+// of the given models' calibrated logits (optim/precondition/precondition_model.h). The models are
 // typically the same variant trained with other seeds; the ensemble loads wherever one model
 // does (every --model option).
 #include <cstdio>
@@ -52,7 +52,8 @@ class EnsembleCommand : public Command {
 
 }  // namespace
 
-SHELFPLAN_REGISTER_COMMAND(EnsembleCommand, "ensemble",
-                           "Combine precondition models into one file that averages their p")
+SHELFPLAN_REGISTER_COMMAND(
+    EnsembleCommand, "ensemble",
+    "Combine precondition models into one file that averages their calibrated logits")
 
 }  // namespace shelfplan::cli
