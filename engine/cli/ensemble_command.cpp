@@ -34,8 +34,10 @@ class EnsembleCommand : public Command {
       models.push_back(std::move(m));
     }
     PreconditionModel ensemble;
-    if (const ModelResult r = PreconditionModel::ensemble(std::move(models), &ensemble); !r.ok())
-      throw InputError(models_.back(), 0, 0, "models", r.message);
+    size_t refused = 0;
+    if (const ModelResult r = PreconditionModel::ensemble(std::move(models), &ensemble, &refused);
+        !r.ok())
+      throw InputError(models_.at(refused), 0, 0, "models", r.message);
     if (const ModelResult r = ensemble.save(out_); !r.ok())
       throw InputError(out_, 0, 0, "--out", r.message);
     Progress(common.quiet).line("wrote " + out_);

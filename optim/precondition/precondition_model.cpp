@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <mutex>
+#include <optional>
 #include <sstream>
 
 #include "optim/precondition/model_file.h"
@@ -216,6 +217,15 @@ ModelResult PreconditionModel::Impl::load_weights(const std::string& bytes,
   return {};
 }
 
+namespace {
+
+std::string mixed_variants(ModelVariant first, ModelVariant other) {
+  return std::string("an ensemble of ") + to_string(first) + " and " + to_string(other) +
+         " members";
+}
+
+}  // namespace
+
 PreconditionModel::PreconditionModel() = default;
 PreconditionModel::~PreconditionModel() = default;
 PreconditionModel::PreconditionModel(PreconditionModel&&) noexcept = default;
@@ -243,9 +253,8 @@ ModelResult PreconditionModel::load(const std::string& path) {
   std::vector<std::unique_ptr<Impl>> members;
   for (const ModelRecord& record : records) {
     if (record.info.variant != records.front().info.variant)
-      return {ModelStatus::kIncompatible, path + ": an ensemble of " +
-                                              to_string(records.front().info.variant) + " and " +
-                                              to_string(record.info.variant) + " members"};
+      return {ModelStatus::kIncompatible,
+              path + ": " + mixed_variants(records.front().info.variant, record.info.variant)};
     auto impl = std::make_unique<Impl>(record.info);
     r = impl->load_weights(record.weights, path);
     if (!r.ok()) return r;
@@ -263,15 +272,16 @@ ModelResult PreconditionModel::save(const std::string& path) const {
 }
 
 ModelResult PreconditionModel::ensemble(std::vector<PreconditionModel> models,
-                                        PreconditionModel* out) {
+                                        PreconditionModel* out, size_t* refused) {
   if (models.empty()) return {ModelStatus::kNotLoaded, "ensemble: no models"};
   double threshold = 0;
-  for (const PreconditionModel& m : models) {
+  for (size_t i = 0; i < models.size(); ++i) {
+    const PreconditionModel& m = models[i];
+    if (refused) *refused = i;
     if (!m.loaded()) return {ModelStatus::kNotLoaded, "ensemble: a model is not loaded"};
     if (m.info().variant != models.front().info().variant)
-      return {ModelStatus::kIncompatible, std::string("ensemble: ") +
-                                              to_string(models.front().info().variant) + " and " +
-                                              to_string(m.info().variant) + " models"};
+      return {ModelStatus::kIncompatible,
+              "ensemble: " + mixed_variants(models.front().info().variant, m.info().variant)};
     threshold += m.info().threshold / static_cast<double>(models.size());
   }
   PreconditionModel e;
@@ -298,11 +308,11 @@ ScoreResult PreconditionModel::score(const StateCloud& state,
   const int64_t B = static_cast<int64_t>(params.size());
   torch::Tensor p = torch::zeros({B}, torch::kDouble), delta = torch::zeros({B, 6});
   // Members of one size share the subsampled, grouped state (the costly part of the encoding).
-  std::unique_ptr<EncodedState> encoded;
+  std::optional<EncodedState> encoded;
   const ModelSizes* encoded_sizes = nullptr;
   for (const auto& m : members_) {
     if (!encoded_sizes || !(m->info.sizes == *encoded_sizes)) {
-      encoded = std::make_unique<EncodedState>(encode_state(state, m->info.sizes, kScoreSeed));
+      encoded = encode_state(state, m->info.sizes, kScoreSeed);
       encoded_sizes = &m->info.sizes;
     }
     const torch::Tensor out = m->raw(*encoded, state.object_pose, params);

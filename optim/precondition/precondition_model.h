@@ -94,8 +94,10 @@ class PreconditionModel {
   // members' calibrated logits (dyn: and the reached pose from the mean of their predicted
   // deltas), and the decision threshold is the mean of the models'. The mean of probabilities
   // was measured too: less sharp than its members (ECE 0.053 against 0.049 for three seeds on
-  // data/test3, docs/learning.md), so logits.
-  static ModelResult ensemble(std::vector<PreconditionModel> models, PreconditionModel* out);
+  // data/test3, docs/learning.md), so logits. On failure `refused` (if given) receives the
+  // index of the model that was refused.
+  static ModelResult ensemble(std::vector<PreconditionModel> models, PreconditionModel* out,
+                              size_t* refused = nullptr);
 
   // p for every parameter of one state, in one batched forward pass per member.
   ScoreResult score(const StateCloud& state, const std::vector<HfvcParameter>& params) const;
