@@ -155,6 +155,13 @@ struct SkillOptions {
   // fewer (ours 72 -> 69, no-pc 70 -> 63) with the data and model made with the spring.
   double closed_finger_force = 0;      // N per finger (the Panda hand: 70 N continuous)
   double closed_finger_width = 0.001;  // m per finger: at most this open counts as closed
+  // Or, closer to the spindle: closed fingers locked in place (World::set_finger_lock) unless a
+  // load above this back-drives them. Force mode leaves the fingers' coupling spring, and a
+  // pressing finger whose joint axis is tilted into the contact normal chatters on it: top
+  // slides whose hand-object force was zero in most steps while the object stood still
+  // (docs/sim.md). 0 = off: measured at 100 N, no-pc 52 -> 57 % on suite100 but 57 -> 56 % on
+  // the seed-3 suite, so the data and model stay the spring's.
+  double closed_finger_lock_force = 0;  // N per finger
   // Pick-and-place.
   double grasp_force = 20;         // N per finger
   double lift_height = 0.04;       // m

@@ -50,6 +50,19 @@ SkillRunner::SkillRunner(World& world, const SkillOptions& options, Outcome* out
   }
   cartesian_.set_fingers(fingers_);
   joint_.set_fingers(fingers_);
+  update_finger_lock();
+}
+
+// Locked only while commanded shut in position mode and actually shut: a closing hand must be
+// free to close, a squeeze (a grasp) pushes against the object, not against the lock.
+void SkillRunner::update_finger_lock() {
+  const double lock = options_.closed_finger_lock_force;
+  if (lock <= 0) return;
+  const Eigen::VectorXd& q = world_.q();
+  const double w = options_.closed_finger_width;
+  const bool shut = fingers_.mode == FingerCommand::Mode::kPosition && fingers_.position <= w &&
+                    q[panda::kFingerDof0] <= w && q[panda::kFingerDof0 + 1] <= w;
+  world_.set_finger_lock(shut ? lock : 0);
 }
 
 void SkillRunner::set_fingers(const FingerCommand& f) {
@@ -134,6 +147,7 @@ bool SkillRunner::step(const Eigen::VectorXd& tau, bool saturated) {
 }
 
 bool SkillRunner::step_impl(const Eigen::VectorXd& tau, bool saturated, bool cartesian) {
+  update_finger_lock();
   world_.set_joint_torques(tau);
   world_.step();
   ++outcome_->steps;

@@ -79,6 +79,8 @@ class SkillRunner {
   void brake_hand();  // SkillOptions::brake_*
   void wait_for_rest();
 
+  void update_finger_lock();
+
   World& world_;
   SkillOptions options_;
   Outcome* outcome_;

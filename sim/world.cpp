@@ -5,6 +5,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <btBulletDynamicsCommon.h>
 
@@ -128,6 +129,9 @@ struct World::Impl {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
   std::vector<int> dof_bt_link;  // Bullet link index of each dof
+  // Finger drive lock (World::set_finger_lock): a setting, not state; rebuilt with the world.
+  double finger_lock_force = 0;
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> finger_locks;
 
   btCollisionShape* own(btCollisionShape* s) {
     shapes.emplace_back(s);
@@ -154,12 +158,14 @@ struct World::Impl {
   void teardown() {
     if (world) {
       for (auto& l : limits) world->removeMultiBodyConstraint(l.get());
+      for (auto& m : finger_locks) world->removeMultiBodyConstraint(m.get());
       for (auto& c : colliders) world->removeCollisionObject(c.get());
       if (robot) world->removeMultiBody(robot.get());
       if (object) world->removeRigidBody(object.get());
       for (auto& s : statics) world->removeRigidBody(s.get());
     }
     limits.clear();
+    finger_locks.clear();
     colliders.clear();
     robot.reset();
     object.reset();
@@ -349,6 +355,21 @@ struct World::Impl {
       world->addMultiBodyConstraint(c.get());
       limits.push_back(std::move(c));
     }
+    apply_finger_lock();
+  }
+
+  // A velocity motor at zero on each finger joint, bounded by the drive's force: an implicit
+  // constraint, so a locked finger neither springs nor chatters under a contact's impulses.
+  void apply_finger_lock() {
+    for (auto& m : finger_locks) world->removeMultiBodyConstraint(m.get());
+    finger_locks.clear();
+    if (finger_lock_force <= 0) return;
+    for (int d = panda::kFingerDof0; d < model.num_dofs(); ++d) {
+      auto m = std::make_unique<btMultiBodyJointMotor>(
+          robot.get(), dof_bt_link[static_cast<size_t>(d)], 0, finger_lock_force * opt.dt);
+      world->addMultiBodyConstraint(m.get());
+      finger_locks.push_back(std::move(m));
+    }
   }
 
   WorldState state() const {
@@ -520,6 +541,14 @@ WorldState World::save() {
   return s;
 }
 void World::restore(const WorldState& state) { impl_->set_state(state); }
+
+void World::set_finger_lock(double max_force) {
+  if (!(max_force >= 0)) throw std::invalid_argument("finger lock force must be >= 0");
+  if (max_force == impl_->finger_lock_force) return;
+  impl_->finger_lock_force = max_force;
+  impl_->apply_finger_lock();
+}
+double World::finger_lock() const { return impl_->finger_lock_force; }
 
 void World::set_robot_configuration(const Eigen::VectorXd& q) {
   WorldState s = impl_->state();

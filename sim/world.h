@@ -125,6 +125,12 @@ class World {
   WorldState save();
   void restore(const WorldState& state);
 
+  // Holds the finger joints still unless a load above max_force (N per finger) back-drives them,
+  // as the Panda hand's self-locking spindle does; 0 releases them to their joint torques. A
+  // setting, like the torques, not part of WorldState: save/restore keep it.
+  void set_finger_lock(double max_force);
+  double finger_lock() const;
+
   // Teleports the robot (zero velocity) without stepping, e.g. to start at an IK solution.
   void set_robot_configuration(const Eigen::VectorXd& q);
 

@@ -225,6 +225,18 @@ TEST(HfvcSkill, AClosedHandDoesNotGiveWayToATopSlidesDragAlongItsFingers) {
   EXPECT_GE(moved, 0.05) << held.message;
   EXPECT_TRUE(held.preconditions_satisfied) << held.message;
   EXPECT_LT(held.add_to_subgoal, sprung.add_to_subgoal - 0.05);
+  // Locked like the spindle (SkillOptions::closed_finger_lock_force), the same drag: the finger
+  // stays shut and the box goes 4 cm further than with the spring (not all the way here: where a
+  // locked slide stalls is as sensitive to the contact as any top slide's, docs/sim.md).
+  SkillOptions locked_options = spring;
+  locked_options.closed_finger_lock_force = 100;
+  World locked_world(spec);
+  ExecutionLog locked_log;
+  const Outcome locked = execute_hfvc(locked_world, p, locked_options, &locked_log);
+  ASSERT_EQ(locked.status, ExecutionStatus::kCompleted) << locked.message;
+  EXPECT_LT(max_finger_opening(locked_log), 0.001);
+  EXPECT_LT(locked.add_to_subgoal, sprung.add_to_subgoal - 0.03) << locked.message;
+  EXPECT_GT(locked_world.finger_lock(), 0);  // engaged with the hand shut
 }
 
 TEST(HfvcSkill, AssumedHandFrictionStaysAboveTheFloorsWhenThePadsCan) {

@@ -296,6 +296,23 @@ TEST(PickPlaceSkill, TeleportedCarryPlacesLikeTheDrivenOne) {
   EXPECT_LT(teleported.sim_time_s, 0.67 * driven.sim_time_s);
 }
 
+TEST(PickPlaceSkill, LockedClosedFingersStillOpenAndGrasp) {
+  // The lock holds only a hand commanded and found shut: the grasp opens, squeezes and lets go.
+  SkillOptions locked;
+  locked.closed_finger_lock_force = 100;
+  World world(middle_spec());
+  PickPlaceParameter p;
+  p.label = "from-above";
+  p.placement =
+      placement_pose(world.spec().object.primitive, Placement{{0.0, -0.15}, M_PI / 6, "z-"});
+  PickPlaceReport report;
+  const Outcome out = execute_pick_place(world, p, locked, {}, nullptr, &report);
+  ASSERT_EQ(out.status, ExecutionStatus::kCompleted) << out.message;
+  EXPECT_NEAR(report.grip_width, 0.038, 0.003);
+  EXPECT_LT(out.add_to_subgoal, 0.01);
+  EXPECT_EQ(world.finger_lock(), 0);  // the hand ends open
+}
+
 TEST(PickPlaceSkill, PicksACylinderAcrossItsDiameter) {
   // A tomato soup can standing in the middle; from the default base (it is lower than the box).
   WorldSpec spec = middle_spec();

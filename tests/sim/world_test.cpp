@@ -1,6 +1,8 @@
 // World physics, compensation, control and save/restore.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "sim/controller.h"
 #include "sim/panda.h"
 #include "sim/standard_scenes.h"
@@ -81,6 +83,39 @@ TEST(World, RestoreGivesBackTheSameStateBitForBit) {
   EXPECT_EQ(a.q, b.q);
   EXPECT_EQ(a.object_pose.matrix(), b.object_pose.matrix());
   EXPECT_FALSE(a == saved);  // the run did change the state
+}
+
+// Gravity held, plus `open` N pushing each finger open; returns the fingers' largest opening.
+double finger_opening_under(World& w, double open, int steps) {
+  const RobotModel& m = w.model();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.num_dofs());
+  double widest = 0;
+  for (int k = 0; k < steps; ++k) {
+    Eigen::VectorXd tau =
+        m.inverse_dynamics(w.spec().robot_base, w.q(), w.qd(), zero, w.options().gravity);
+    tau[panda::kFingerDof0] += open;
+    tau[panda::kFingerDof0 + 1] += open;
+    w.set_joint_torques(tau);
+    w.step();
+    widest = std::max({widest, w.q()[panda::kFingerDof0], w.q()[panda::kFingerDof0 + 1]});
+  }
+  return widest;
+}
+
+TEST(World, ALockedFingerGivesWayOnlyAboveItsLockForce) {
+  World free_hand(box_world()), locked(box_world()), overloaded(box_world());
+  locked.set_finger_lock(30);
+  overloaded.set_finger_lock(30);
+  EXPECT_GT(finger_opening_under(free_hand, 10, 200), 0.01);  // unlocked: 10 N opens it
+  EXPECT_LT(finger_opening_under(locked, 10, 200), 1e-5);
+  EXPECT_GT(finger_opening_under(overloaded, 60, 200), 0.01);
+  // A setting that save/restore keep, and 0 releases.
+  const WorldState s = locked.save();
+  locked.restore(s);
+  EXPECT_EQ(locked.finger_lock(), 30);
+  locked.set_finger_lock(0);
+  EXPECT_GT(finger_opening_under(locked, 10, 200), 0.01);
+  EXPECT_THROW(locked.set_finger_lock(-1), std::invalid_argument);
 }
 
 }  // namespace
