@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <map>
 
 #include "sim/hfvc_approach.h"
 #include "sim/panda.h"
@@ -232,7 +234,78 @@ ReachStatus ReachChecker::grasp(const Pose& pregrasp_tcp, const Pose& grasp_tcp,
   return solve(grasp_tcp, panda::kFingerMax, 1, finger_margin, q);
 }
 
+namespace {
+
+// Bit patterns, so that a memo hit is the same input to the last bit (-0.0 is not 0.0).
+void append_bits(const double* x, size_t n, std::vector<uint64_t>* out) {
+  for (size_t i = 0; i < n; ++i) {
+    uint64_t b;
+    std::memcpy(&b, x + i, sizeof b);
+    out->push_back(b);
+  }
+}
+
+struct PlaceMemo {
+  std::vector<uint64_t> signature;
+  std::map<std::vector<uint64_t>, std::pair<ReachStatus, Eigen::VectorXd>> results;
+};
+
+// One per thread, like primitive_data: the planner's expansions of one call share it.
+PlaceMemo& place_memo() {
+  thread_local PlaceMemo memo;
+  return memo;
+}
+
+}  // namespace
+
+// What place() depends on besides its two poses: the shelf, the robot, the margin and the IK
+// options. Not the object's pose: the held object is left out of its checks.
+std::vector<uint64_t> ReachChecker::place_signature() const {
+  static_assert(sizeof(IkOptions) == 104, "a new IkOptions field: add it to the place signature");
+  std::vector<uint64_t> sig;
+  const uintptr_t robot = reinterpret_cast<uintptr_t>(model_);
+  sig.push_back(static_cast<uint64_t>(robot));
+  append_bits(context_.robot_base.data(), 16, &sig);
+  for (const ShelfSlab& slab : context_.shelf.slabs()) {
+    append_bits(slab.center.data(), 3, &sig);
+    append_bits(slab.size.data(), 3, &sig);
+  }
+  const double numbers[] = {reach_.collision_margin, ik_.rotation_weight,    ik_.posture_weight,
+                            ik_.limit_margin,        ik_.position_tolerance, ik_.rotation_tolerance,
+                            ik_.stall_far_factor,    ik_.stall_min_decrease};
+  append_bits(numbers, sizeof numbers / sizeof numbers[0], &sig);
+  for (const int64_t k : {int64_t{ik_.num_dofs}, int64_t{ik_.seeds}, int64_t{ik_.max_iterations},
+                          int64_t{ik_.stall_iterations}, int64_t{ik_.abandon_stalled_starts},
+                          int64_t{ik_.local_first}})
+    sig.push_back(static_cast<uint64_t>(k));
+  sig.push_back(ik_.random_seed);
+  return sig;
+}
+
 ReachStatus ReachChecker::place(const Pose& place_tcp, const Pose& post_tcp, Eigen::VectorXd* q) {
+  if (!reach_.memoize_place) return place_uncached(place_tcp, post_tcp, q);
+  PlaceMemo& memo = place_memo();
+  std::vector<uint64_t> sig = place_signature();
+  if (memo.signature != sig || memo.results.size() >= kPlaceMemoCapacity) {
+    memo.results.clear();
+    memo.signature = std::move(sig);
+  }
+  std::vector<uint64_t> key;
+  key.reserve(32);
+  append_bits(place_tcp.data(), 16, &key);
+  append_bits(post_tcp.data(), 16, &key);
+  auto it = memo.results.find(key);
+  if (it == memo.results.end()) {
+    Eigen::VectorXd found;
+    const ReachStatus status = place_uncached(place_tcp, post_tcp, &found);
+    it = memo.results.emplace(std::move(key), std::make_pair(status, std::move(found))).first;
+  }
+  if (q && it->second.first == ReachStatus::kOk) *q = it->second.second;
+  return it->second.first;
+}
+
+ReachStatus ReachChecker::place_uncached(const Pose& place_tcp, const Pose& post_tcp,
+                                         Eigen::VectorXd* q) {
   if (!hand_free(place_tcp, open_, false, true) || !hand_free(post_tcp, open_, false, true))
     return ReachStatus::kCollides;
   return solve(place_tcp, panda::kFingerMax, 2, 0, q);

@@ -7,6 +7,7 @@
 // SkillRunner::plan_approach, the pick-and-place planner's grasp and place poses), but checks
 // only the end poses of the arm, not every waypoint: cheaper, and an optimistic filter.
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -56,7 +57,10 @@ class ReachChecker {
                     Eigen::VectorXd* q);
   // Placing: the object held at `placement`, hand at `place_tcp` and leaving to `post_tcp`; the
   // arm and hand must clear the shelf (the object is in the hand).
+  // With ReachOptions::memoize_place, answered from a per-thread memo of earlier checkers whose
+  // shelf, robot and options were the same: exactly what it would compute again.
   ReachStatus place(const Pose& place_tcp, const Pose& post_tcp, Eigen::VectorXd* q);
+  static constexpr size_t kPlaceMemoCapacity = 50000;  // entries (~0.4 kB each); cleared when full
 
   int ik_calls() const { return ik_calls_; }
 
@@ -64,6 +68,8 @@ class ReachChecker {
   bool hand_free(const Pose& tcp, const HandShapes& hand, bool with_object, bool fingers) const;
   bool entry_free(const Pose& tcp, const HandShapes& hand, bool with_object) const;
   bool within_reach(const Pose& tcp) const;
+  ReachStatus place_uncached(const Pose& place_tcp, const Pose& post_tcp, Eigen::VectorXd* q);
+  std::vector<uint64_t> place_signature() const;
   ReachStatus solve(const Pose& tcp, double per_finger, int mode, double finger_margin,
                     Eigen::VectorXd* q);
 

@@ -135,6 +135,10 @@ struct ReachOptions {
   // Hand poses (axis tilts x rolls) tried by IK per contact, roll 0 of every axis first
   // (reach_check.cpp, ik_order). 4 instead of 10 since 2026-12-21: docs/planning.md.
   int max_ik_poses = 4;
+  // Remember place checks across generations with the same shelf, robot and options: the
+  // planner asks the same placement and grasp at every expanded node that keeps the object's
+  // orientation (61 % of place checks repeated in one stable-pose task, docs/planning.md). Exact.
+  bool memoize_place = true;
   // The hand carried with the object to the subgoal must stay out of the shelf for at least one
   // of this many collision-free pre-contact hand poses (the IK-solved one first); 0 = no check.
   int max_carried_poses = 8;

@@ -673,10 +673,7 @@ TEST(SkillParameters, SynthesisCheckRefusesAPushIntoTheWall) {
   EXPECT_FALSE(first.ok()) << first.message;
 }
 
-TEST(SkillParameters, Deterministic) {
-  const SkillContext c = box_at_back_wall();
-  const ParameterSet a = generate_parameters(c, {});
-  const ParameterSet b = generate_parameters(c, {});
+void expect_same_parameters(const ParameterSet& a, const ParameterSet& b) {
   ASSERT_EQ(a.parameters.size(), b.parameters.size());
   for (size_t i = 0; i < a.parameters.size(); ++i) {
     EXPECT_EQ(a.parameters[i].label, b.parameters[i].label);
@@ -685,6 +682,38 @@ TEST(SkillParameters, Deterministic) {
   }
   EXPECT_EQ(a.filtered, b.filtered);
   EXPECT_EQ(a.by_type, b.by_type);
+}
+
+TEST(SkillParameters, Deterministic) {
+  const SkillContext c = box_at_back_wall();
+  expect_same_parameters(generate_parameters(c, {}), generate_parameters(c, {}));
+}
+
+TEST(SkillParameters, MemoizedPlaceChecksChangeNothing) {
+  // The same box 3 cm further along y, as a planner's slide subgoal: the orientation and so
+  // the placements are the same, the pick and the HFVC checks are not.
+  const SkillContext at = open_middle_box();
+  SkillContext moved = at;
+  moved.object_pose.translation().y() += 0.03;
+  ParameterOptions fresh;
+  fresh.skills = SkillSelection::kPickPlace;
+  fresh.reach.memoize_place = false;
+  ParameterOptions memo = fresh;
+  memo.reach.memoize_place = true;
+  const ParameterSet a0 = generate_parameters(at, fresh), a1 = generate_parameters(moved, fresh);
+  const ParameterSet b0 = generate_parameters(at, memo);  // fills the memo
+  const ParameterSet b1 = generate_parameters(moved, memo);
+  ASSERT_GT(a1.count(SkillKind::kPickPlace), 0);
+  expect_same_parameters(a0, b0);
+  expect_same_parameters(a1, b1);
+  EXPECT_LT(b1.ik_calls, a1.ik_calls);  // the second generation did reuse checks
+  // The robot 15 cm further back asks the same place poses and reaches fewer of them: another
+  // signature, nothing is reused (with the robot's base left out of it this fails).
+  SkillContext far_robot = moved;
+  far_robot.robot_base.translation().x() -= 0.15;
+  const ParameterSet far_fresh = generate_parameters(far_robot, fresh);
+  EXPECT_NE(far_fresh.placements_kept, a1.placements_kept);
+  expect_same_parameters(far_fresh, generate_parameters(far_robot, memo));
 }
 
 TEST(SkillParameters, BadContextIsAStatus) {

@@ -232,14 +232,23 @@ WorldSpec middle_spec() {
   return spec;
 }
 
-TEST(PickPlaceSkill, MovesAnObjectPlacedInTheMiddle) {
+// The middle box placed 20 cm to the side from above, with `options`; the report and the
+// world's finger lock after the skill if asked for.
+Outcome place_from_above(const SkillOptions& options, PickPlaceReport* report = nullptr,
+                         double* finger_lock_after = nullptr) {
   World world(middle_spec());
   PickPlaceParameter p;
   p.label = "from-above";
   p.placement =
       placement_pose(world.spec().object.primitive, Placement{{0.0, -0.15}, M_PI / 6, "z-"});
+  const Outcome out = execute_pick_place(world, p, options, {}, nullptr, report);
+  if (finger_lock_after) *finger_lock_after = world.finger_lock();
+  return out;
+}
+
+TEST(PickPlaceSkill, MovesAnObjectPlacedInTheMiddle) {
   PickPlaceReport report;
-  const Outcome out = execute_pick_place(world, p, SkillOptions{}, {}, nullptr, &report);
+  const Outcome out = place_from_above({}, &report);
   EXPECT_EQ(out.status, ExecutionStatus::kCompleted) << out.message;
   EXPECT_TRUE(out.faults.empty()) << out.message;
   ASSERT_TRUE(report.grasp.has_value());
@@ -248,16 +257,6 @@ TEST(PickPlaceSkill, MovesAnObjectPlacedInTheMiddle) {
   EXPECT_GT(moved, 0.15);
   EXPECT_LT(out.add_to_subgoal, 0.01) << "reached " << out.reached_pose.translation().transpose();
   EXPECT_TRUE(out.preconditions_satisfied);
-}
-
-// The middle box placed 20 cm to the side from above, with `options`.
-Outcome place_from_above(const SkillOptions& options) {
-  World world(middle_spec());
-  PickPlaceParameter p;
-  p.label = "from-above";
-  p.placement =
-      placement_pose(world.spec().object.primitive, Placement{{0.0, -0.15}, M_PI / 6, "z-"});
-  return execute_pick_place(world, p, options);
 }
 
 // A teleported what-if must end the placement as the fully driven run does, having moved the
@@ -300,17 +299,13 @@ TEST(PickPlaceSkill, LockedClosedFingersStillOpenAndGrasp) {
   // The lock holds only a hand commanded and found shut: the grasp opens, squeezes and lets go.
   SkillOptions locked;
   locked.closed_finger_lock_force = 100;
-  World world(middle_spec());
-  PickPlaceParameter p;
-  p.label = "from-above";
-  p.placement =
-      placement_pose(world.spec().object.primitive, Placement{{0.0, -0.15}, M_PI / 6, "z-"});
   PickPlaceReport report;
-  const Outcome out = execute_pick_place(world, p, locked, {}, nullptr, &report);
+  double lock_after = -1;
+  const Outcome out = place_from_above(locked, &report, &lock_after);
   ASSERT_EQ(out.status, ExecutionStatus::kCompleted) << out.message;
   EXPECT_NEAR(report.grip_width, 0.038, 0.003);
   EXPECT_LT(out.add_to_subgoal, 0.01);
-  EXPECT_EQ(world.finger_lock(), 0);  // the hand ends open
+  EXPECT_EQ(lock_after, 0);  // the hand ends open
 }
 
 TEST(PickPlaceSkill, PicksACylinderAcrossItsDiameter) {
