@@ -258,13 +258,12 @@ PlaceMemo& place_memo() {
 
 }  // namespace
 
-// What place() depends on besides its two poses: the shelf, the robot, the margin and the IK
-// options. Not the object's pose: the held object is left out of its checks.
+// What place() depends on besides its two poses: the shelf, the robot's base, the margin and the
+// IK options (the robot is the default Panda's one model). Not the object's pose: the held
+// object is left out of its checks.
 std::vector<uint64_t> ReachChecker::place_signature() const {
   static_assert(sizeof(IkOptions) == 104, "a new IkOptions field: add it to the place signature");
   std::vector<uint64_t> sig;
-  const uintptr_t robot = reinterpret_cast<uintptr_t>(model_);
-  sig.push_back(static_cast<uint64_t>(robot));
   append_bits(context_.robot_base.data(), 16, &sig);
   for (const ShelfSlab& slab : context_.shelf.slabs()) {
     append_bits(slab.center.data(), 3, &sig);
@@ -283,12 +282,14 @@ std::vector<uint64_t> ReachChecker::place_signature() const {
 }
 
 ReachStatus ReachChecker::place(const Pose& place_tcp, const Pose& post_tcp, Eigen::VectorXd* q) {
-  if (!reach_.memoize_place) return place_uncached(place_tcp, post_tcp, q);
+  // A caller's own robot model could be another one at the same address later: not memoized.
+  if (!reach_.memoize_place || model_ != &panda_model())
+    return place_uncached(place_tcp, post_tcp, q);
+  if (place_signature_.empty()) place_signature_ = place_signature();
   PlaceMemo& memo = place_memo();
-  std::vector<uint64_t> sig = place_signature();
-  if (memo.signature != sig || memo.results.size() >= kPlaceMemoCapacity) {
+  if (memo.signature != place_signature_ || memo.results.size() >= kPlaceMemoCapacity) {
     memo.results.clear();
-    memo.signature = std::move(sig);
+    memo.signature = place_signature_;
   }
   std::vector<uint64_t> key;
   key.reserve(32);

@@ -81,6 +81,7 @@ class ReachChecker {
   HandShapes closed_, open_;
   std::vector<CollisionSolid> shelf_, object_;
   std::unique_ptr<CollisionChecker> checker_;
+  std::vector<uint64_t> place_signature_;  // computed at the first place()
   Eigen::Vector3d shoulder_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d link7_in_tcp_ = Eigen::Vector3d::Zero();
   double reach_bound_ = 1e9;  // m, joint 2 to joint 7's origin at most (triangle inequality)
