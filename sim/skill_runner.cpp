@@ -54,14 +54,16 @@ SkillRunner::SkillRunner(World& world, const SkillOptions& options, Outcome* out
 }
 
 // Locked only while commanded shut in position mode and actually shut: a closing hand must be
-// free to close, a squeeze (a grasp) pushes against the object, not against the lock.
+// free to close, a squeeze (a grasp) pushes against the object, not against the lock. Set from
+// this skill's options at every step, so a lock left by an earlier skill on the same world does
+// not outlive it.
 void SkillRunner::update_finger_lock() {
   const double lock = options_.closed_finger_lock_force;
-  if (lock <= 0) return;
   const Eigen::VectorXd& q = world_.q();
   const double w = options_.closed_finger_width;
-  const bool shut = fingers_.mode == FingerCommand::Mode::kPosition && fingers_.position <= w &&
-                    q[panda::kFingerDof0] <= w && q[panda::kFingerDof0 + 1] <= w;
+  const bool shut = lock > 0 && fingers_.mode == FingerCommand::Mode::kPosition &&
+                    fingers_.position <= w && q[panda::kFingerDof0] <= w &&
+                    q[panda::kFingerDof0 + 1] <= w;
   world_.set_finger_lock(shut ? lock : 0);
 }
 

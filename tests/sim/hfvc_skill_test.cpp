@@ -237,6 +237,9 @@ TEST(HfvcSkill, AClosedHandDoesNotGiveWayToATopSlidesDragAlongItsFingers) {
   EXPECT_LT(max_finger_opening(locked_log), 0.001);
   EXPECT_LT(locked.add_to_subgoal, sprung.add_to_subgoal - 0.03) << locked.message;
   EXPECT_GT(locked_world.finger_lock(), 0);  // engaged with the hand shut
+  // A skill without the option on the same world releases it.
+  execute_hfvc(locked_world, p, spring);
+  EXPECT_EQ(locked_world.finger_lock(), 0);
 }
 
 TEST(HfvcSkill, AssumedHandFrictionStaysAboveTheFloorsWhenThePadsCan) {
