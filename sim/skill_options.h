@@ -159,8 +159,8 @@ struct SkillOptions {
   // load above this back-drives them. Force mode leaves the fingers' coupling spring, and a
   // pressing finger whose joint axis is tilted into the contact normal chatters on it: top
   // slides whose hand-object force was zero in most steps while the object stood still
-  // (docs/sim.md). 0 = off: measured at 100 N, no-pc 52 -> 57 % on suite100 but 57 -> 56 % on
-  // the seed-3 suite, so the data and model stay the spring's.
+  // (docs/sim.md). 0 = off: measured at 100 N, no-pc 126 -> 133 of the three suites' 240 tasks
+  // (suite100 +5, seed 3 -1, seed 2 +3), not yet enough to remake the data and model.
   double closed_finger_lock_force = 0;  // N per finger
   // Pick-and-place.
   double grasp_force = 20;         // N per finger
