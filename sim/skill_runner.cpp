@@ -26,6 +26,8 @@ void SkillRunner::check_options(const SkillOptions& o) {
     throw InputError("", 0, 0, "topple_rotation_stiffness", "must be >= 0 N m/rad");
   if (!(o.pose_estimator_period >= 0))
     throw InputError("", 0, 0, "pose_estimator_period", "must be >= 0");
+  if (!(o.closed_finger_lock_force >= 0 && std::isfinite(o.closed_finger_lock_force)))
+    throw InputError("", 0, 0, "closed_finger_lock_force", "must be finite and >= 0 N");
 }
 
 SkillRunner::SkillRunner(World& world, const SkillOptions& options, Outcome* outcome,

@@ -97,7 +97,7 @@ TEST(SkillParameters, ASubgoalOutsideTheShelfIsRefused) {
   EXPECT_EQ(below.field(), "hfvc[0].subgoal");
 }
 
-TEST(SkillRunnerOptions, NanNegativeOrHugeNoiseAndPeriodZeroAreInputErrors) {
+TEST(SkillRunnerOptions, NanNegativeOrHugeNoisePeriodZeroAndBadLockAreInputErrors) {
   for (double bad : {std::nan(""), -0.01, std::numeric_limits<double>::infinity(), 1e308}) {
     SkillOptions o;
     o.pose_noise_position = bad;
@@ -109,6 +109,11 @@ TEST(SkillRunnerOptions, NanNegativeOrHugeNoiseAndPeriodZeroAreInputErrors) {
   SkillOptions o;
   o.synthesis_period = 0;
   EXPECT_THROW(SkillRunner::check_options(o), InputError);
+  for (double bad : {std::nan(""), -1.0, std::numeric_limits<double>::infinity()}) {
+    o = SkillOptions{};
+    o.closed_finger_lock_force = bad;
+    EXPECT_THROW(SkillRunner::check_options(o), InputError) << bad;
+  }
   EXPECT_NO_THROW(SkillRunner::check_options(SkillOptions{}));
 }
 
