@@ -10,11 +10,11 @@
 namespace shelfplan {
 
 struct PlannerSettings {
-  int max_depth = 3;             // search depth (skills per plan)
-  int max_expansions = 10;       // nodes expanded per planning call
-  double budget_s = 30.0;        // wall-clock budget per planning call
-  int max_replans = 10;          // execute-perceive-replan rounds before giving up
-  double goal_position_tolerance = 0.015;    // m
+  int max_depth = 3;                       // search depth (skills per plan)
+  int max_expansions = 10;                 // nodes expanded per planning call
+  double budget_s = 30.0;                  // wall-clock budget per planning call
+  int max_replans = 10;                    // execute-perceive-replan rounds before giving up
+  double goal_position_tolerance = 0.015;  // m
   double goal_rotation_tolerance = 10.0 * M_PI / 180.0;  // rad
 };
 
@@ -28,14 +28,14 @@ struct RobotSettings {
 };
 
 struct TaskProblem {
-  std::string file;   // where it was read from
+  std::string file;  // where it was read from
   std::string name;
   std::string description;        // optional free text
   std::vector<std::string> tags;  // optional, e.g. the suite's scenario tags ("wall->middle")
   Shelf shelf;
   ObjectSpec object;
   Placement start_placement, goal_placement;
-  Pose start, goal;   // computed from the placements
+  Pose start, goal;  // computed from the placements
   PlannerSettings planner;
   RobotSettings robot;
   std::string solver = "ipopt";

@@ -24,9 +24,9 @@ void install_handlers_once() {
   static std::once_flag once;
   std::call_once(once, [] {
     for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
-      struct sigaction old{};
+      struct sigaction old {};
       if (::sigaction(sig, nullptr, &old) != 0 || old.sa_handler != SIG_DFL) continue;
-      struct sigaction sa{};
+      struct sigaction sa {};
       sa.sa_handler = on_fatal_signal;
       sigemptyset(&sa.sa_mask);
       ::sigaction(sig, &sa, nullptr);

@@ -12,7 +12,7 @@
 namespace shelfplan {
 
 std::string describe_file_type(const std::string& path, bool follow_symlinks) {
-  struct stat st{};
+  struct stat st {};
   const int rc = follow_symlinks ? ::stat(path.c_str(), &st) : ::lstat(path.c_str(), &st);
   if (rc != 0) return "missing";
   if (S_ISREG(st.st_mode)) return "a regular file";
@@ -26,7 +26,7 @@ std::string describe_file_type(const std::string& path, bool follow_symlinks) {
 }
 
 void check_input_file(const std::string& path) {
-  struct stat st{};
+  struct stat st {};
   if (::stat(path.c_str(), &st) != 0)
     throw InputError(path, 0, 0, "", std::string("cannot open file: ") + std::strerror(errno));
   if (!S_ISREG(st.st_mode))
@@ -37,7 +37,8 @@ void check_input_file(const std::string& path) {
 std::string read_input_file(const std::string& path) {
   check_input_file(path);
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, 0, "", std::string("cannot open file: ") + std::strerror(errno));
+  if (!in)
+    throw InputError(path, 0, 0, "", std::string("cannot open file: ") + std::strerror(errno));
   std::ostringstream s;
   s << in.rdbuf();
   if (in.bad()) throw InputError(path, 0, 0, "", "read failed");

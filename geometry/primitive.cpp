@@ -73,13 +73,15 @@ std::vector<Eigen::Vector3d> Primitive::model_points() const {
   std::vector<Eigen::Vector3d> pts;
   if (type == PrimitiveType::kCuboid) {
     for (int i = 0; i < 8; ++i)
-      pts.emplace_back((i & 1 ? 1 : -1) * h.x(), (i & 2 ? 1 : -1) * h.y(), (i & 4 ? 1 : -1) * h.z());
+      pts.emplace_back((i & 1 ? 1 : -1) * h.x(), (i & 2 ? 1 : -1) * h.y(),
+                       (i & 4 ? 1 : -1) * h.z());
     return pts;
   }
   const int ring = 16;
   for (int k = 0; k < ring; ++k) {
     const double a = 2 * M_PI * k / ring;
-    for (double z : {-h.z(), h.z()}) pts.emplace_back(radius() * std::cos(a), radius() * std::sin(a), z);
+    for (double z : {-h.z(), h.z()})
+      pts.emplace_back(radius() * std::cos(a), radius() * std::sin(a), z);
   }
   return pts;
 }

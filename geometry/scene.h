@@ -9,16 +9,16 @@ namespace shelfplan {
 
 struct ObjectSpec {
   std::string name = "box";  // catalogue name, or "cuboid"/"cylinder" for a plain primitive
-  Primitive primitive;        // already scaled
+  Primitive primitive;       // already scaled
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
-  double mass = 0.1;       // kg
-  double friction = 0.5;   // Coulomb coefficient against the shelf
+  double mass = 0.1;      // kg
+  double friction = 0.5;  // Coulomb coefficient against the shelf
 };
 
 // A physically valid placement: a floor position, a yaw, and which face is down.
 struct Placement {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // x, y on the shelf floor (m)
-  double yaw = 0;                                       // rad, about world z
+  double yaw = 0;                                      // rad, about world z
   std::string stable_pose = "z-";
 };
 

@@ -12,11 +12,17 @@ ShelfWalls read_walls(const YamlMap& map) {
   ShelfWalls w{false, false, false, false};
   for (const YAML::Node& n : map.sequence("walls")) {
     const std::string s = n.IsScalar() ? n.Scalar() : "";
-    if (s == "back") w.back = true;
-    else if (s == "left") w.left = true;
-    else if (s == "right") w.right = true;
-    else if (s == "top") w.top = true;
-    else fail_at(n, map.file(), map.field("walls"), "'" + s + "' is not one of: back, left, right, top");
+    if (s == "back")
+      w.back = true;
+    else if (s == "left")
+      w.left = true;
+    else if (s == "right")
+      w.right = true;
+    else if (s == "top")
+      w.top = true;
+    else
+      fail_at(n, map.file(), map.field("walls"),
+              "'" + s + "' is not one of: back, left, right, top");
   }
   return w;
 }
@@ -86,7 +92,8 @@ Placement read_placement(const YamlMap& map, const Primitive& primitive) {
 Pose read_pose(const YamlMap& map) {
   const Eigen::Vector3d p = map.vec3("position", {-10, 10});
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-  if (map.has("rpy_deg") && map.has("quaternion")) map.fail("quaternion", "give rpy_deg or quaternion, not both");
+  if (map.has("rpy_deg") && map.has("quaternion"))
+    map.fail("quaternion", "give rpy_deg or quaternion, not both");
   if (map.has("rpy_deg")) {
     const Eigen::Vector3d r = map.vec3("rpy_deg", {-360, 360}) * kDeg;
     R = (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *
@@ -96,7 +103,8 @@ Pose read_pose(const YamlMap& map) {
   } else if (map.has("quaternion")) {
     const auto q = map.numbers("quaternion", 4, {-1.0000001, 1.0000001});
     Eigen::Quaterniond quat(q[0], q[1], q[2], q[3]);
-    if (std::abs(quat.norm() - 1.0) > 1e-3) map.fail("quaternion", "must have unit norm [w, x, y, z]");
+    if (std::abs(quat.norm() - 1.0) > 1e-3)
+      map.fail("quaternion", "must have unit norm [w, x, y, z]");
     R = quat.normalized().toRotationMatrix();
   }
   map.finish();

@@ -11,8 +11,8 @@ struct TypeEntry {
 };
 // back, left, right, top
 const TypeEntry kTypes[] = {
-    {"full", {true, true, true, true}},         {"no_top", {true, true, true, false}},
-    {"back", {true, false, false, false}},      {"corner_left", {true, true, false, false}},
+    {"full", {true, true, true, true}},           {"no_top", {true, true, true, false}},
+    {"back", {true, false, false, false}},        {"corner_left", {true, true, false, false}},
     {"corner_right", {true, false, true, false}}, {"sides", {false, true, true, false}},
     {"floor", {false, false, false, false}},
 };
@@ -58,12 +58,18 @@ std::vector<ShelfSlab> Shelf::slabs() const {
 
 const char* to_string(FloorRegion region) {
   switch (region) {
-    case FloorRegion::kMiddle: return "middle";
-    case FloorRegion::kNearBack: return "near_back";
-    case FloorRegion::kNearLeft: return "near_left";
-    case FloorRegion::kNearRight: return "near_right";
-    case FloorRegion::kCornerLeft: return "corner_left";
-    case FloorRegion::kCornerRight: return "corner_right";
+    case FloorRegion::kMiddle:
+      return "middle";
+    case FloorRegion::kNearBack:
+      return "near_back";
+    case FloorRegion::kNearLeft:
+      return "near_left";
+    case FloorRegion::kNearRight:
+      return "near_right";
+    case FloorRegion::kCornerLeft:
+      return "corner_left";
+    case FloorRegion::kCornerRight:
+      return "corner_right";
   }
   return "?";
 }
@@ -73,12 +79,18 @@ Eigen::Vector2d floor_position(const Shelf& shelf, FloorRegion region,
   const double xmax = shelf.depth() / 2 - half_xy.x() - gap;
   const double ymax = shelf.width() / 2 - half_xy.y() - gap;
   switch (region) {
-    case FloorRegion::kMiddle: return {0, 0};
-    case FloorRegion::kNearBack: return {xmax, 0};
-    case FloorRegion::kNearLeft: return {0, ymax};
-    case FloorRegion::kNearRight: return {0, -ymax};
-    case FloorRegion::kCornerLeft: return {xmax, ymax};
-    case FloorRegion::kCornerRight: return {xmax, -ymax};
+    case FloorRegion::kMiddle:
+      return {0, 0};
+    case FloorRegion::kNearBack:
+      return {xmax, 0};
+    case FloorRegion::kNearLeft:
+      return {0, ymax};
+    case FloorRegion::kNearRight:
+      return {0, -ymax};
+    case FloorRegion::kCornerLeft:
+      return {xmax, ymax};
+    case FloorRegion::kCornerRight:
+      return {xmax, -ymax};
   }
   return {0, 0};
 }

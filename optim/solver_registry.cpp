@@ -14,9 +14,8 @@ namespace shelfplan {
 
 const std::vector<const Solver*>& all_solvers() {
   static const std::vector<const Solver*> solvers = {
-      &ipopt_solver(), &nlopt_slsqp_solver(), &cgal_exact_solver(),
-      &ceres_solver(), &clp_solver(),         &goldfarb_idnani_solver(),
-      &interior_point_solver(),
+      &ipopt_solver(), &nlopt_slsqp_solver(),     &cgal_exact_solver(),     &ceres_solver(),
+      &clp_solver(),   &goldfarb_idnani_solver(), &interior_point_solver(),
   };
   return solvers;
 }

@@ -12,7 +12,7 @@ namespace {
 // Why `point` with outward `normal` (object frame) is not a contact on the primitive's surface
 // ("" when it is): the point within kSurfaceTolerance of the surface, the normal within
 // kNormalTolerance of the outward normal of a face the point lies on (either face at an edge).
-constexpr double kSurfaceTolerance = 0.002;            // m
+constexpr double kSurfaceTolerance = 0.002;             // m
 constexpr double kNormalTolerance = 30.0 * M_PI / 180;  // rad
 
 std::string contact_violation(const Primitive& prim, const Eigen::Vector3d& point,
@@ -31,11 +31,10 @@ std::string contact_violation(const Primitive& prim, const Eigen::Vector3d& poin
         faces.push_back(Eigen::Vector3d::Unit(i) * (point[i] < 0 ? -1.0 : 1.0));
   } else {
     const double r = point.head<2>().norm(), R = prim.radius(), H = 0.5 * prim.height();
-    const double side = r > R || std::abs(point.z()) > H
-                            ? Eigen::Vector2d(std::max(r - R, 0.0),
-                                              std::max(std::abs(point.z()) - H, 0.0))
-                                  .norm()
-                            : std::min(R - r, H - std::abs(point.z()));
+    const double side =
+        r > R || std::abs(point.z()) > H
+            ? Eigen::Vector2d(std::max(r - R, 0.0), std::max(std::abs(point.z()) - H, 0.0)).norm()
+            : std::min(R - r, H - std::abs(point.z()));
     distance = side;
     if (std::abs(r - R) <= kSurfaceTolerance && std::abs(point.z()) <= H + kSurfaceTolerance &&
         r > 0)

@@ -25,8 +25,8 @@ struct CommonOptions {
   std::string json_path;  // --json FILE: machine-readable result
   uint64_t seed = 0;      // --seed
   bool seed_given = false;
-  std::string solver;     // --solver NAME ("" = the problem file's choice, else the default)
-  bool quiet = false;     // --quiet: no progress on stderr
+  std::string solver;  // --solver NAME ("" = the problem file's choice, else the default)
+  bool quiet = false;  // --quiet: no progress on stderr
 };
 
 class Command {
@@ -50,8 +50,8 @@ struct CommandRegistration {
   explicit CommandRegistration(CommandInfo info) { command_registry().push_back(std::move(info)); }
 };
 
-#define SHELFPLAN_REGISTER_COMMAND(Type, name, description)                    \
-  static const ::shelfplan::cli::CommandRegistration kRegister##Type{            \
+#define SHELFPLAN_REGISTER_COMMAND(Type, name, description)           \
+  static const ::shelfplan::cli::CommandRegistration kRegister##Type{ \
       {name, description, [] { return std::make_unique<Type>(); }}};
 
 }  // namespace shelfplan::cli

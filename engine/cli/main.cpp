@@ -19,8 +19,9 @@ void add_common_options(CLI::App& sub, CommonOptions& o) {
   add_output_file(sub, "--json", o.json_path, "Write the machine-readable result to FILE");
   sub.add_option("--seed", o.seed, "Random seed (the same seed gives the same result)")
       ->check(unsigned_integer());
-  sub.add_option("--solver", o.solver,
-                 "Optimisation backend (see `shelfplan solvers`); default: the problem's, else ipopt")
+  sub.add_option(
+         "--solver", o.solver,
+         "Optimisation backend (see `shelfplan solvers`); default: the problem's, else ipopt")
       ->check(known_solver());
   sub.add_flag("--quiet,-q", o.quiet, "No progress output on stderr");
 }

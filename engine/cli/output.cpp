@@ -48,15 +48,14 @@ mode_t default_file_mode() {
 
 void check_output_file(const std::string& path, const std::string& option) {
   if (path.empty()) fail(path, option, "empty output path");
-  struct stat st{};
+  struct stat st {};
   if (::lstat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
     fail(path, option,
          "exists and is " + describe_file_type(path, false) +
              "; refusing to replace it (name a regular file or a new path)");
   const std::string dir = parent_dir(path);
-  struct stat dst{};
-  if (::stat(dir.c_str(), &dst) != 0)
-    fail(path, option, "directory '" + dir + "' does not exist");
+  struct stat dst {};
+  if (::stat(dir.c_str(), &dst) != 0) fail(path, option, "directory '" + dir + "' does not exist");
   if (!S_ISDIR(dst.st_mode)) fail(path, option, "'" + dir + "' is not a directory");
   probe_directory(dir, path, option);
 }
@@ -66,7 +65,7 @@ void check_output_directory(const std::string& path, const std::string& option) 
   // The directory itself when it exists, else its nearest existing ancestor, must take files.
   fs::path p(path);
   while (true) {
-    struct stat st{};
+    struct stat st {};
     if (::stat(p.c_str(), &st) == 0) {
       if (!S_ISDIR(st.st_mode))
         fail(path, option,
@@ -177,8 +176,8 @@ void Progress::line(const std::string& text) const {
 void Progress::step(size_t k, size_t n, const std::string& text) const {
   if (quiet_) return;
   const bool tty = ::isatty(2);
-  std::cerr << (tty ? "\r\033[K" : "") << "[" << k << "/" << n << "] " << text
-            << (tty ? "" : "\n") << std::flush;
+  std::cerr << (tty ? "\r\033[K" : "") << "[" << k << "/" << n << "] " << text << (tty ? "" : "\n")
+            << std::flush;
 }
 
 void Progress::done() const {

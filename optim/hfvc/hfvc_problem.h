@@ -25,11 +25,11 @@ struct HfvcProblemFile {
 // `solver:` must be one of `known_solvers` or "auto"; the default is the registry's names
 // (hfvc_problem_solvers.cpp, kept apart so the reader itself needs no solver backends: the
 // fuzz target links only the reader).
-HfvcProblemFile load_hfvc_problem(const std::string& path,
-                                  const std::vector<std::string>& known_solvers =
-                                      registered_solver_names());
-HfvcProblemFile parse_hfvc_problem(const std::string& yaml_text, const std::string& name,
-                                   const std::vector<std::string>& known_solvers =
-                                       registered_solver_names());
+HfvcProblemFile load_hfvc_problem(
+    const std::string& path,
+    const std::vector<std::string>& known_solvers = registered_solver_names());
+HfvcProblemFile parse_hfvc_problem(
+    const std::string& yaml_text, const std::string& name,
+    const std::vector<std::string>& known_solvers = registered_solver_names());
 
 }  // namespace shelfplan

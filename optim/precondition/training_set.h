@@ -13,7 +13,7 @@ namespace shelfplan {
 struct Dataset;
 struct DatasetInfo;
 struct ExecutionRecord;
-}
+}  // namespace shelfplan
 
 namespace shelfplan::precondition {
 

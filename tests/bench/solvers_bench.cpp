@@ -18,8 +18,8 @@
 
 #include "optim/qp_file.h"
 #include "optim/solver_registry.h"
-#include "tests/optim/hfvc_like_qp.h"
 #include "shelfplan/source_dir.h"
+#include "tests/optim/hfvc_like_qp.h"
 
 namespace shelfplan {
 namespace {
@@ -66,7 +66,8 @@ void BM_SolveFile(benchmark::State& state, const Solver* solver, const std::stri
 
 const bool kRegistered = [] {
   std::vector<std::string> files;
-  const std::filesystem::path dir = std::filesystem::path(SHELFPLAN_SOURCE_DIR) / "problems/qp/hfvc";
+  const std::filesystem::path dir =
+      std::filesystem::path(SHELFPLAN_SOURCE_DIR) / "problems/qp/hfvc";
   if (std::filesystem::is_directory(dir))
     for (const auto& e : std::filesystem::directory_iterator(dir))
       if (is_qp_file(e.path().string())) files.push_back(e.path().string());

@@ -74,7 +74,6 @@ TEST(TaskProblem, ShelfFrictionIsTheObjectShelfFriction) {
   EXPECT_DOUBLE_EQ(b.object.friction, 0.6);
 }
 
-
 struct BadCase {
   const char* label;
   std::string text;
@@ -108,7 +107,8 @@ TEST_P(MalformedTaskFile, IsRejectedWithFileLineAndField) {
 INSTANTIATE_TEST_SUITE_P(
     Kinds, MalformedTaskFile,
     ::testing::Values(
-        BadCase{"unknown_top_key", std::string(kValid) + "colour: red\n", "colour", "unknown key", 17},
+        BadCase{"unknown_top_key", std::string(kValid) + "colour: red\n", "colour", "unknown key",
+                17},
         BadCase{"unknown_nested_key", mutate("  friction: 0.6", "  frction: 0.6"), "shelf.frction",
                 "unknown key", 6},
         BadCase{"missing_goal", mutate("goal:\n  position: [0.0, 0.0]\n  stable_pose: x-\n", ""),
@@ -117,13 +117,15 @@ INSTANTIATE_TEST_SUITE_P(
                 "missing required field", 0},
         BadCase{"wrong_type_number", mutate("friction: 0.6", "friction: slippery"),
                 "shelf.friction", "must be a number", 6},
-        BadCase{"wrong_type_map", mutate("object:\n  catalogue: gelatin_box\n  friction: 0.6\n",
-                                         "object: gelatin_box\n"),
-                "object", "must be a mapping", 7},
+        BadCase{
+            "wrong_type_map",
+            mutate("object:\n  catalogue: gelatin_box\n  friction: 0.6\n", "object: gelatin_box\n"),
+            "object", "must be a mapping", 7},
         BadCase{"negative_size", mutate("[0.40, 0.60, 0.35]", "[0.40, -0.60, 0.35]"),
                 "shelf.inner_size[1]", "out of range", 4},
-        BadCase{"negative_friction", mutate("gelatin_box\n  friction: 0.6", "gelatin_box\n  friction: -0.1"), "object.friction",
-                "out of range", 9},
+        BadCase{"negative_friction",
+                mutate("gelatin_box\n  friction: 0.6", "gelatin_box\n  friction: -0.1"),
+                "object.friction", "out of range", 9},
         BadCase{"friction_disagrees",
                 mutate("gelatin_box\n  friction: 0.6", "gelatin_box\n  friction: 0.4"),
                 "object.friction", "one coefficient", 9},
@@ -147,12 +149,14 @@ INSTANTIATE_TEST_SUITE_P(
                 mutate("  catalogue: gelatin_box\n",
                        "  catalogue: tomato_soup_can\n  scale: [1.0, 1.2, 1.0]\n"),
                 "object.scale", "must be equal", 9},
-        BadCase{"both_catalogue_and_primitive",
-                mutate("  catalogue: gelatin_box\n",
-                       "  catalogue: gelatin_box\n  primitive: {type: cuboid, size: [0.1, 0.1, 0.1]}\n"),
-                "object", "exactly one of", 8},
-        BadCase{"not_finite", mutate("friction: 0.6", "friction: .nan"), "shelf.friction",
-                "finite", 6},
+        BadCase{
+            "both_catalogue_and_primitive",
+            mutate(
+                "  catalogue: gelatin_box\n",
+                "  catalogue: gelatin_box\n  primitive: {type: cuboid, size: [0.1, 0.1, 0.1]}\n"),
+            "object", "exactly one of", 8},
+        BadCase{"not_finite", mutate("friction: 0.6", "friction: .nan"), "shelf.friction", "finite",
+                6},
         BadCase{"integer_expected", std::string(kValid) + "planner:\n  max_depth: 2.5\n",
                 "planner.max_depth", "integer", 18},
         BadCase{"unknown_solver", std::string(kValid) + "solver: gurobi\n", "solver",

@@ -5,9 +5,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <fstream>
 #include <string>
-#include <chrono>
 #include <thread>
 
 #include "geometry/child_process.h"

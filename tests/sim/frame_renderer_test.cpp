@@ -13,7 +13,6 @@
 namespace shelfplan {
 namespace {
 
-
 // Number of pixels of `img` with exactly this colour.
 int64_t count_colour(const FrameImage& img, uint8_t r, uint8_t g, uint8_t b) {
   int64_t n = 0;

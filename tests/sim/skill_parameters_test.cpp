@@ -9,10 +9,10 @@
 
 #include "geometry/catalogue.h"
 #include "geometry/input_error.h"
+#include "shelfplan/source_dir.h"
 #include "sim/skill_parameters.h"
 #include "sim/skill_runner.h"
 #include "sim/standard_scenes.h"
-#include "shelfplan/source_dir.h"
 
 namespace shelfplan {
 namespace {
@@ -52,9 +52,9 @@ InputError load_error(const std::string& text) {
 
 TEST(SkillParameters, TheDemoParametersLoad) {
   const Demo d;
-  const auto params = load_hfvc_parameters(
-      std::string(SHELFPLAN_SOURCE_DIR) + "/problems/execute/demo_hfvc.yaml", d.start, d.box,
-      d.shelf);
+  const auto params =
+      load_hfvc_parameters(std::string(SHELFPLAN_SOURCE_DIR) + "/problems/execute/demo_hfvc.yaml",
+                           d.start, d.box, d.shelf);
   EXPECT_EQ(params.size(), 3u);
 }
 
