@@ -57,8 +57,8 @@ SkillRunner::SkillRunner(World& world, const SkillOptions& options, Outcome* out
 
 // Locked only while commanded shut in position mode and actually shut: a closing hand must be
 // free to close, a squeeze (a grasp) pushes against the object, not against the lock. Set from
-// this skill's options at every step, so a lock left by an earlier skill on the same world does
-// not outlive it.
+// this skill's options (in the constructor too, so a lock left by an earlier skill on the same
+// world does not outlive it); stepped only when the option is on.
 void SkillRunner::update_finger_lock() {
   const double lock = options_.closed_finger_lock_force;
   const Eigen::VectorXd& q = world_.q();
@@ -151,7 +151,7 @@ bool SkillRunner::step(const Eigen::VectorXd& tau, bool saturated) {
 }
 
 bool SkillRunner::step_impl(const Eigen::VectorXd& tau, bool saturated, bool cartesian) {
-  update_finger_lock();
+  if (options_.closed_finger_lock_force > 0) update_finger_lock();
   world_.set_joint_torques(tau);
   world_.step();
   ++outcome_->steps;
